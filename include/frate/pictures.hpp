@@ -1,0 +1,29 @@
+#pragma once
+// Picture plots (PNG and SVG) drawn with PLplot.
+
+#include <string>
+#include <vector>
+
+namespace frate {
+
+struct Curve {
+  std::string label;          // legend text
+  std::vector<double> x, y;
+};
+
+struct PlotSpec {
+  std::string title;
+  std::string x_label;        // with unit, e.g. "time, s"
+  std::string y_label;        // with unit
+  std::vector<Curve> curves;
+  int width_px = 1200, height_px = 800;
+};
+
+/// Writes `path_base`.png and `path_base`.svg. Throws IoError when PLplot is
+/// not available or a file cannot be written.
+void write_plot(const PlotSpec& spec, const std::string& path_base);
+
+/// True when frate was built with PLplot.
+bool have_pictures();
+
+}  // namespace frate
