@@ -64,7 +64,6 @@ if(FRATE_BUILD_TESTS)
     FRATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     FRATE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     FRATE_BINARY="$<TARGET_FILE:frate>")
-  add_dependencies(frate_tests frate)
   include(GoogleTest)
   gtest_discover_tests(frate_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   # end-to-end: the manual's printed numbers, through the command and frate-compare
