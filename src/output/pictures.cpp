@@ -1,0 +1,127 @@
+// Picture plots through PLplot's cairo drivers (pngcairo, svgcairo).
+
+#include "frate/pictures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "frate/errors.hpp"
+
+#ifdef FRATE_HAVE_PLPLOT
+#include <plstream.h>
+#endif
+
+namespace frate {
+
+bool have_pictures() {
+#ifdef FRATE_HAVE_PLPLOT
+  return true;
+#else
+  return false;
+#endif
+}
+
+#ifdef FRATE_HAVE_PLPLOT
+namespace {
+
+// a little padding so that curves do not sit on the frame
+void padded_range(double& lo, double& hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+    lo = -1.0;
+    hi = 1.0;
+    return;
+  }
+  if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
+    const double d = std::max(1e-6, 0.1 * std::abs(hi));
+    lo -= d;
+    hi += d;
+    return;
+  }
+  const double pad = 0.05 * (hi - lo);
+  lo -= pad;
+  hi += pad;
+}
+
+void render(const PlotSpec& spec, const char* device, const std::string& file) {
+  plstream pls;
+  pls.sdev(device);
+  pls.sfnam(file.c_str());
+  pls.spage(0, 0, spec.width_px, spec.height_px, 0, 0);
+  pls.scolbg(255, 255, 255);  // white page
+  pls.init();
+  pls.fontld(1);
+
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+  double ymin = xmin, ymax = -xmin;
+  for (const Curve& c : spec.curves) {
+    for (double v : c.x)
+      if (std::isfinite(v)) xmin = std::min(xmin, v), xmax = std::max(xmax, v);
+    for (double v : c.y)
+      if (std::isfinite(v)) ymin = std::min(ymin, v), ymax = std::max(ymax, v);
+  }
+  if (!std::isfinite(xmin)) xmin = 0.0, xmax = 1.0;
+  padded_range(ymin, ymax);
+  if (xmax <= xmin) xmax = xmin + 1.0;
+
+  pls.col0(15);  // black axes on the white page
+  pls.scol0(15, 0, 0, 0);
+  pls.adv(0);
+  pls.vpor(0.09, 0.97, 0.10, 0.82);
+  pls.wind(xmin, xmax, ymin, ymax);
+  pls.col0(15);
+  pls.box("bcnstg", 0.0, 0, "bcnstvg", 0.0, 0);
+  pls.lab(spec.x_label.c_str(), spec.y_label.c_str(), "");
+  pls.schr(0.0, 1.2);
+  pls.mtex("t", 5.0, 0.5, 0.5, spec.title.c_str());
+  pls.schr(0.0, 1.0);
+
+  // four distinguishable colours, as the four plot symbols of the listing
+  static const int rgb[][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189},
+                               {255, 127, 14}, {140, 86, 75}};
+  const int ncol = static_cast<int>(sizeof(rgb) / sizeof(rgb[0]));
+  for (std::size_t i = 0; i < spec.curves.size(); ++i) {
+    const Curve& c = spec.curves[i];
+    const int* col = rgb[i % ncol];
+    pls.scol0(1 + static_cast<int>(i % ncol), col[0], col[1], col[2]);
+    pls.col0(1 + static_cast<int>(i % ncol));
+    pls.width(2.0);
+    const int n = static_cast<int>(std::min(c.x.size(), c.y.size()));
+    if (n > 1) pls.line(n, c.x.data(), c.y.data());
+    else if (n == 1) pls.poin(1, c.x.data(), c.y.data(), 17);
+    pls.width(1.0);
+    // legend line above the frame, one row per curve
+    const double row = 3.6 - 1.1 * static_cast<double>(i);
+    pls.mtex("t", row, 0.0, 0.0, fmt::format("  {} = {}", i + 1, c.label).c_str());
+  }
+  pls.col0(15);
+}
+
+}  // namespace
+#endif
+
+void write_plot(const PlotSpec& spec, const std::string& path_base) {
+#ifdef FRATE_HAVE_PLPLOT
+  const std::filesystem::path base(path_base);
+  if (base.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(base.parent_path(), ec);
+    if (ec) throw IoError(fmt::format("cannot create {}: {}", base.parent_path().string(), ec.message()));
+  }
+  render(spec, "pngcairo", path_base + ".png");
+  render(spec, "svgcairo", path_base + ".svg");
+  for (const char* ext : {".png", ".svg"}) {
+    std::error_code ec;
+    if (std::filesystem::file_size(path_base + ext, ec) == 0 || ec)
+      throw IoError(fmt::format("PLplot did not write {}{}", path_base, ext));
+  }
+#else
+  (void)spec;
+  throw IoError(fmt::format("cannot write {}.png: frate was built without PLplot", path_base));
+#endif
+}
+
+}  // namespace frate

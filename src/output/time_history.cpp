@@ -1,0 +1,96 @@
+// The channel table of a run, and its CSV and JSON forms.
+
+#include <cmath>
+#include <ostream>
+
+#include <fmt/format.h>
+
+#include "frate/output.hpp"
+
+namespace frate {
+
+TimeHistory tabulate(const Model& model, const Results& results,
+                     const std::vector<const Channel*>& channels) {
+  TimeHistory th;
+  th.t.reserve(results.history.size());
+  for (const Frame& f : results.history) th.t.push_back(f.t);
+  th.series.reserve(channels.size());
+  for (const Channel* ch : channels) {
+    ChannelSeries s;
+    s.channel = ch;
+    s.values.reserve(results.history.size());
+    double sum2 = 0.0, peak = -1.0;
+    for (const Frame& f : results.history) {
+      const double v = ch->value(model, f);
+      s.values.push_back(v);
+      sum2 += v * v;
+      if (std::abs(v) > peak) peak = std::abs(v), s.t_peak = f.t;
+    }
+    if (!s.values.empty()) {
+      s.min = s.max = s.values.front();
+      for (double v : s.values) s.min = std::min(s.min, v), s.max = std::max(s.max, v);
+      s.rms = std::sqrt(sum2 / static_cast<double>(s.values.size()));
+    }
+    th.series.push_back(std::move(s));
+  }
+  return th;
+}
+
+namespace {
+std::string column_name(const Channel& ch) {
+  return fmt::format("{}_{}", ch.key, ch.unit);
+}
+}  // namespace
+
+void write_csv(const TimeHistory& th, std::ostream& out) {
+  out << "time_s";
+  for (const ChannelSeries& s : th.series) out << ',' << column_name(*s.channel);
+  out << '\n';
+  for (std::size_t i = 0; i < th.t.size(); ++i) {
+    out << fmt::format("{:.6f}", th.t[i]);
+    for (const ChannelSeries& s : th.series) out << fmt::format(",{:.9g}", s.values[i]);
+    out << '\n';
+  }
+}
+
+nlohmann::json summary_json(const Input& input, const CompatProfile& profile,
+                            const Results& results, const TimeHistory& th) {
+  using nlohmann::json;
+  json j;
+  j["frate_version"] = FRATE_VERSION;
+  j["program"] = std::string(program_name(input.program));
+  j["deck"] = input.source;
+  j["fidelity"] = std::string(fidelity_name(profile.fidelity));
+  j["run"] = {{"runo", input.contrl.runo},     {"startm_s", input.contrl.startm},
+              {"deltat_s", input.contrl.deltat}, {"stoptm_s", input.contrl.stoptm},
+              {"iprint", input.contrl.iprint},  {"steps", results.steps},
+              {"stored_frames", th.t.size()}};
+  json defl = json::object();
+  for (const InitialDeflection& d : results.initial_deflections) defl[d.name] = d.value;
+  j["initial_deflections"] = defl;
+  json seps = json::array();
+  for (const Separation& s : results.separations) seps.push_back({{"spring", s.spring}, {"t_s", s.t}});
+  j["separations"] = seps;
+  if (results.failure) {
+    j["failure"] = {{"t_s", results.failure->t}, {"dof", results.failure->dof},
+                    {"message", results.failure->message}};
+  } else {
+    j["failure"] = nullptr;
+  }
+  json chans = json::array();
+  for (const ChannelSeries& s : th.series) {
+    chans.push_back({{"key", std::string(s.channel->key)},
+                     {"group", s.channel->group},
+                     {"curve", s.channel->curve},
+                     {"title", std::string(s.channel->title)},
+                     {"unit", std::string(s.channel->unit)},
+                     {"min", s.min},
+                     {"max", s.max},
+                     {"rms", s.rms},
+                     {"t_peak_s", s.t_peak}});
+  }
+  j["channels"] = chans;
+  return j;
+}
+
+}  // namespace frate
