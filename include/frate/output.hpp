@@ -17,6 +17,15 @@ namespace frate {
 
 class Model;
 
+/// The print schedule of Table 3-2, whose text is garbled in the manual
+/// ("NPRINT = IPRINT * IPRINT ... IPRINT = 16./FREQ = 10 (Whichever is Smaller)").
+/// frate reads it as NPRINT = IPRINT * IFQ, with IFQ = min(int(16/FQ), 10) and at
+/// least 1: about 12 points per excitation cycle at IPRINT = 1 and DELTAT = .005,
+/// never more than 10 steps apart. Frames are stored every NPRINT steps from
+/// STARTM to STOPTM, both included. See docs/outputs.md.
+int frequency_print_factor(const Input& input);  // IFQ
+int print_interval_steps(const Input& input);    // NPRINT
+
 /// One channel over the stored history, with its statistics.
 struct ChannelSeries {
   const Channel* channel = nullptr;
