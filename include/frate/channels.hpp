@@ -13,7 +13,7 @@
 
 namespace frate {
 
-class Model;
+struct Model;
 
 struct Channel {
   Program program;

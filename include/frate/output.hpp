@@ -15,7 +15,7 @@
 
 namespace frate {
 
-class Model;
+struct Model;
 
 /// The print schedule of Table 3-2, whose text is garbled in the manual
 /// ("NPRINT = IPRINT * IPRINT ... IPRINT = 16./FREQ = 10 (Whichever is Smaller)").

@@ -7,7 +7,7 @@
 #include "frate/results.hpp"
 
 namespace frate {
-class Model;
+struct Model;
 }
 
 namespace frate::view {
