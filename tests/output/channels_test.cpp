@@ -1,0 +1,158 @@
+// Output channels against independent computations from the stored state, and
+// the CSV / JSON files against the print schedule.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "frate/channels.hpp"
+#include "frate/compat.hpp"
+#include "frate/input.hpp"
+#include "frate/model.hpp"
+#include "frate/output.hpp"
+#include "frate/run.hpp"
+
+namespace {
+
+struct ExampleRun {
+  frate::Input input;
+  frate::Model model;
+  frate::Results results;
+  frate::TimeHistory th;
+};
+
+// the FRATX1 example, shortened to 1.5 s with storage from 0.5 s
+const ExampleRun& example() {
+  static const ExampleRun run = [] {
+    ExampleRun r;
+    r.input = frate::read_input(FRATE_SOURCE_DIR "/examples/fradx1.nml", frate::Program::FRATX1);
+    r.input.contrl.startm = 0.5;
+    r.input.contrl.stoptm = 1.5;
+    r.input.contrl.iplot.assign(15, 1);  // every group
+    r.model = frate::build_model(r.input, frate::compat_profile(frate::Fidelity::documented, r.input.program));
+    frate::RunOptions opt = frate::default_run_options(r.input);
+    opt.print_every_steps = frate::print_interval_steps(r.input);
+    r.results = frate::run(r.model, opt);
+    std::vector<const frate::Channel*> all;
+    for (const frate::Channel& ch : frate::all_channels(frate::Program::FRATX1)) all.push_back(&ch);
+    r.th = frate::tabulate(r.model, r.results, all);
+    return r;
+  }();
+  return run;
+}
+
+const frate::ChannelSeries& series(const ExampleRun& r, std::string_view key) {
+  for (const auto& s : r.th.series)
+    if (s.channel->key == key) return s;
+  throw std::runtime_error("no channel " + std::string(key));
+}
+
+TEST(OutputChannels, Fratx1TableHasFifteenGroupsOfFour) {
+  const auto chans = frate::all_channels(frate::Program::FRATX1);
+  ASSERT_EQ(chans.size(), 60u);
+  std::set<std::string_view> keys;
+  for (std::size_t i = 0; i < chans.size(); ++i) {
+    EXPECT_EQ(chans[i].group, static_cast<int>(i / 4) + 1);
+    EXPECT_EQ(chans[i].curve, static_cast<int>(i % 4) + 1);
+    EXPECT_FALSE(frate::group_title(frate::Program::FRATX1, chans[i].group).empty());
+    keys.insert(chans[i].key);
+  }
+  EXPECT_EQ(keys.size(), 60u) << "channel keys must be unique";
+  EXPECT_EQ(frate::find_channel(frate::Program::FRATX1, "4.1")->key, "g04c1_wheel_b_left_vertical");
+  EXPECT_EQ(frate::find_channel(frate::Program::FRATX1, "g03c4_roll_carbody")->group, 3);
+  EXPECT_EQ(frate::find_channel(frate::Program::FRATX1, "16.1"), nullptr);
+}
+
+TEST(OutputChannels, SelectedGroupsFollowIplot) {
+  const frate::Input in = frate::read_input(FRATE_SOURCE_DIR "/examples/fradx1.nml", frate::Program::FRATX1);
+  const auto sel = frate::selected_channels(in);
+  ASSERT_EQ(sel.size(), 28u);  // IPLOT = 1,2,3,4,0,0,0,0,9,0,11,12,0,0,0
+  std::set<int> groups;
+  for (const auto* c : sel) groups.insert(c->group);
+  EXPECT_EQ(groups, (std::set<int>{1, 2, 3, 4, 9, 11, 12}));
+}
+
+TEST(OutputChannels, InputsAndForcesAreTheStoredOnes) {
+  const ExampleRun& r = example();
+  ASSERT_FALSE(r.results.history.empty());
+  const auto& cl = series(r, "g01c2_crosslevel_input_b");
+  const auto& f1 = series(r, "g04c1_wheel_b_left_vertical");
+  const auto& m6 = series(r, "g04c4_centreplate_roll_moment_b_div25");
+  const auto& roll = series(r, "g03c2_roll_truck_b");
+  for (std::size_t i = 0; i < r.results.history.size(); ++i) {
+    const frate::Frame& f = r.results.history[i];
+    EXPECT_DOUBLE_EQ(cl.values[i], f.zi[2] - f.zi[0]);
+    EXPECT_DOUBLE_EQ(f1.values[i], f.force[0]);
+    EXPECT_DOUBLE_EQ(m6.values[i], f.force[5] / 25.0);
+    EXPECT_DOUBLE_EQ(roll.values[i], f.y[frate::Model::disp(r.model.dof.phi_b)] * 180.0 / M_PI);
+  }
+}
+
+TEST(OutputChannels, LadingCornerAccelerationFollowsRigidBodyKinematics) {
+  const ExampleRun& r = example();
+  const frate::Vehic& v = r.input.vehic;
+  const auto& zc = series(r, "g08c2_z_acc_lading2_corner");
+  const auto& xc = series(r, "g09c2_x_acc_lading2_corner");
+  const int i = 1;  // lading 2
+  double largest = 0.0;
+  for (std::size_t n = 0; n < r.results.history.size(); ++n) {
+    const frate::Frame& f = r.results.history[n];
+    auto a = [&](int dof) { return f.ydot[frate::Model::vel(dof)]; };
+    const double z = a(r.model.lading_z(i)) + v.bx * a(r.model.lading_phi(i)) + v.by * a(r.model.dof.theta);
+    const double x = a(r.model.lading_x(i)) - v.bz * a(r.model.lading_phi(i)) + v.by * a(r.model.dof.alpha);
+    EXPECT_NEAR(zc.values[n], z / r.model.g, 1e-12);
+    EXPECT_NEAR(xc.values[n], x / r.model.g, 1e-12);
+    largest = std::max(largest, std::abs(zc.values[n]));
+  }
+  EXPECT_GT(largest, 1e-4) << "the lading must move under the rectified-sine input";
+}
+
+TEST(OutputChannels, CarbodyTopAndBottomDifferByTheRollLever) {
+  const ExampleRun& r = example();
+  const auto& bottom = series(r, "g11c1_x_carbody_bottom_b");
+  const auto& top = series(r, "g11c2_x_carbody_top_b");
+  const double h = r.input.vehic.h;
+  for (std::size_t n = 0; n < r.results.history.size(); ++n) {
+    const frate::Frame& f = r.results.history[n];
+    const double phi = f.y[frate::Model::disp(r.model.dof.phi_c)];
+    const double eta = f.y[frate::Model::disp(r.model.dof.eta)];
+    EXPECT_NEAR(bottom.values[n] - top.values[n], h * phi + 2.0 * r.model.torsion_coef[12] * eta, 1e-9);
+  }
+}
+
+TEST(OutputCsv, RowCountFollowsTheSchedule) {
+  const ExampleRun& r = example();
+  const int nprint = frate::print_interval_steps(r.input);
+  EXPECT_EQ(nprint, 20);  // IPRINT = 2, FQ = .297: IFQ = 10
+  const double dt = r.input.contrl.deltat;
+  const long first = std::lround(std::ceil(r.input.contrl.startm / (nprint * dt) - 1e-9));
+  const long last = std::lround(std::floor(r.input.contrl.stoptm / (nprint * dt) + 1e-9));
+  const long expected = last - first + 1;  // 0.5 .. 1.5 s every 0.1 s: 11
+  EXPECT_EQ(expected, 11);
+  std::ostringstream csv;
+  frate::write_csv(r.th, csv);
+  std::istringstream in(csv.str());
+  std::string line;
+  long rows = -1;  // the header
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, expected);
+  EXPECT_EQ(csv.str().rfind("time_s,g01c1_vertical_input_b_left_in,", 0), 0u);
+}
+
+TEST(OutputJson, SummaryHasStatisticsOfEveryChannel) {
+  const ExampleRun& r = example();
+  const auto j = frate::summary_json(r.input, r.model.compat, r.results, r.th);
+  EXPECT_EQ(j["program"], "FRATX1");
+  ASSERT_EQ(j["channels"].size(), 60u);
+  for (const auto& c : j["channels"]) {
+    EXPECT_LE(c["min"].get<double>(), c["max"].get<double>());
+    EXPECT_GE(c["rms"].get<double>(), 0.0);
+    EXPECT_GE(c["t_peak_s"].get<double>(), 0.5 - 1e-9);
+  }
+  EXPECT_TRUE(j["failure"].is_null());
+  EXPECT_TRUE(j["initial_deflections"].contains("Z(1)"));
+}
+
+}  // namespace
