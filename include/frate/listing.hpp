@@ -18,3 +18,16 @@ std::string input_listing(const Input& input, std::string_view mode_line = {});
 std::string fortran_e(double v, int digits = 4);
 
 }  // namespace frate
+
+namespace frate {
+
+struct Model;
+struct Results;
+
+/// The run part of the classic printout (Section 3.3.6, Figs. 4.6-4.7): the torsion
+/// mode shape, "THE INITIAL DEFLECTIONS ARE", the separation list (first 100), the
+/// DEBUG blocks ("DEBUG AT TIME = ...", ZI(I), the F/ACC/VEL/DISP rows, the lading
+/// rows, MODE ETADD ETAD ETA) and, when the run blew up, the reason.
+std::string run_listing(const Model& model, const Results& results);
+
+}  // namespace frate

@@ -1,0 +1,77 @@
+#pragma once
+// The assembled model: masses, geometry, force elements, the carbody torsion mode,
+// the index tables and the CompatProfile. Immutable once built; the run state lives
+// in run.hpp's State. build_model() is the only place that reads Input for physics.
+//
+// State layout (Appendix B): y[2k] = velocity, y[2k+1] = displacement of DOF k
+// (VAR(2k-1), VAR(2k) in FORTRAN's 1-based numbering). FRATX1 DOF order:
+//   0 X1  1 X2  2 X3  3 Z1  4 Z2  5 Z3  6 PHI1  7 PHI2  8 PHI3  9 THETA  10 ALPHA  11 ETA1
+//   then per lading i = 1..4: ZL(i), XL(i), PHIL(i)  (12 + 3(i-1) + 0, 1, 2)
+// Truck B is body 1 (y = +L/2), truck A body 2, the carbody body 3.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "frate/compat.hpp"
+#include "frate/input.hpp"
+
+namespace frate {
+
+struct ModelCore;  // force elements and precomputed constants (src/model/model_core.hpp)
+
+/// FRATX1 DOF indices (0-based), Appendix B order.
+struct DofIndex {
+  int x_b = 0, x_a = 1, x_c = 2;        // X1, X2, X3: lateral, in
+  int z_b = 3, z_a = 4, z_c = 5;        // Z1, Z2, Z3: vertical, in
+  int phi_b = 6, phi_a = 7, phi_c = 8;  // PHI1, PHI2, PHI3: roll, rad
+  int theta = 9, alpha = 10;            // carbody pitch, yaw, rad
+  int eta = 11;                         // ETA1: torsion mode, modal coordinate (unit modal mass)
+  int lading = 12;                      // first lading DOF; lading i (0-based): lading + 3i + {0 z, 1 x, 2 phi}
+};
+
+/// Force array index table: force[k] for k < n_springs is F(k+1) of Section 4.1;
+/// then per lading i (0-based) force[n_springs + 3i + {0, 1, 2}] = FLz, FLx, FLphi, the
+/// forces on the lading (lb, lb, in.lb), positive as the manual prints them.
+struct Model {
+  Program program = Program::FRATX1;
+  CompatProfile compat;
+  Input input;                        // the deck the model was built from (for output code)
+
+  int n_modes = 1;                    // carbody modes (FRATX1: the torsion mode)
+  int n_lading = 0;                   // lading masses, 0..4
+  int n_dof = 12;                     // 12 + 3·n_lading
+  int n_springs = 12;                 // F(1..12)
+  int n_force = 12;                   // n_springs + 3·n_lading
+  DofIndex dof;
+
+  std::vector<std::string> dof_names;    // (n_dof) "X1".."ETA1","ZL1","XL1","PHIL1",...
+  std::vector<std::string> force_names;  // (n_force) "F1".."F12","FLZ1","FLX1","FLPHI1",...
+  std::vector<double> mass;              // (n_dof) lb.s²/in or in.lb.s²; 1 for a mode
+  std::vector<char> rotational;          // (n_dof) 1 for roll/pitch/yaw DOFs and modes
+
+  std::array<double, 18> torsion_coef{};  // COEF(1..18) of Table 4-6
+  std::array<double, 4> omega{};          // 2π·RF, rad/s
+  std::array<double, 4> zeta{};           // ZETA
+  double g = 386.0;                       // in/s², from the CompatProfile
+  double deltat = 0.005;                  // s
+  long n_steps = 0;                       // round(STOPTM/DELTAT)
+
+  std::shared_ptr<const ModelCore> core;  // the force elements, for the engine
+
+  int n_state() const { return 2 * n_dof; }
+  static int vel(int dof_k) { return 2 * dof_k; }      // y index of DOF k's velocity
+  static int disp(int dof_k) { return 2 * dof_k + 1; }  // y index of DOF k's displacement
+  int lading_z(int i) const { return dof.lading + 3 * i; }
+  int lading_x(int i) const { return dof.lading + 3 * i + 1; }
+  int lading_phi(int i) const { return dof.lading + 3 * i + 2; }
+  int lading_force(int i) const { return n_springs + 3 * i; }  // FLz; +1 FLx, +2 FLphi
+};
+
+/// Assembles the model. Throws ModelError when the deck cannot make a model
+/// (FRATF1 is not yet assembled; a mass or inertia the model needs is zero;
+/// NMODES > 1 for FRATX1; OR(1) = 0 with a torsion mode).
+Model build_model(const Input& input, const CompatProfile& compat);
+
+}  // namespace frate

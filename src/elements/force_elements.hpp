@@ -1,0 +1,173 @@
+#pragma once
+// Force laws of the truck and lading elements (Sections 3.3 and 4.1). Each is a
+// small value type: parameters in, force out. Deflections d are "positive =
+// compression" for the vertical elements, and relative (inboard - outboard) for
+// the others, exactly as the caller forms them. Units: lb, in, rad, s.
+// Elements with slip memory (friction snubbers) take the committed memory and
+// return the value to commit; they never store it themselves.
+
+#include <algorithm>
+#include <cmath>
+
+namespace frate::elements {
+
+inline double sign_of(double v) { return v < 0.0 ? -1.0 : 1.0; }
+
+/// Linear spring/damper in parallel (lading supports, springs 5/11).
+///   F = k·d + c·ḋ
+struct LinearSpringDamper {
+  double k = 0.0;  // lb/in or in.lb/rad
+  double c = 0.0;  // lb.s/in or in.lb.s/rad
+  double force(double d, double dd) const { return k * d + c * dd; }
+};
+
+/// Compression-only spring/damper: wheel/rail vertical springs 1, 3, 7, 9 (Section 4.1).
+///   F = 0                    when d <= 0 (the wheel has lifted: spring AND damper drop)
+///   F = max(0, k·d + c·ḋ)    when d > 0  (a damper cannot pull the wheel down)
+/// d is the compression, in; the force is continuous at d = 0 when ḋ <= 0.
+struct CompressionOnly {
+  double k = 0.0;  // K(1), lb/in
+  double c = 0.0;  // C(1), lb.s/in
+  double force(double d, double dd) const {
+    if (d <= 0.0) return 0.0;
+    return std::max(0.0, k * d + c * dd);
+  }
+};
+
+/// Bilinear wheel/rail lateral spring, springs 2 and 8 (Sections 3.3.3, 4.1).
+///   F = k·d + c·ḋ                              |d| <= gage
+///   F = k·gage·s + kfc·(d - gage·s) + c·ḋ      |d| >  gage, s = sign(d)
+/// k = K(2) (creep centring), kfc = KFCB (flange contact), gage = GAGEB half clearance.
+/// Continuous at |d| = gage.
+struct BilinearLateral {
+  double k = 0.0;     // K(2), lb/in
+  double kfc = 0.0;   // KFCB, lb/in
+  double gage = 0.0;  // GAGEB, in
+  double c = 0.0;     // C(2), lb.s/in
+  double force(double d, double dd) const {
+    double f = 0.0;
+    if (std::abs(d) <= gage) {
+      f = k * d;
+    } else {
+      const double s = sign_of(d);
+      f = k * gage * s + kfc * (d - gage * s);
+    }
+    return f + c * dd;
+  }
+};
+
+/// Hydraulic snubber acting on the down stroke only (Sections 3.3.2, 4.1).
+///   F = c·ḋ    when ḋ·s > 0 (the stroke that compresses: "down")
+///   F = 0      otherwise
+/// s is +1 for the vertical suspension (compression positive) and the side of contact
+/// for the roll snubber. Continuous at ḋ = 0.
+struct HydraulicSnubber {
+  double c = 0.0;  // 2·CHS4 (vertical, lb.s/in) or CHS6 (roll, in.lb.s/rad)
+  double force(double dd, double s = 1.0) const { return dd * s > 0.0 ? c * dd : 0.0; }
+};
+
+/// Friction snubber by the sliding-spring concept (Section 3.3.2, Figs. 3.6-3.8):
+/// a local-structure spring ks whose force is limited by the Coulomb slider mfs,
+/// with the local-structure damper cs beside it (the slider caps ks only).
+///   S = ks·(d - disr)                trial, disr = committed zero-force deflection
+///   F = clip(S, -mfs, +mfs) + cs·ḋ
+///   disr_next = d - clip(S)/ks       (moves only while the slider slips)
+/// KS4 = 2·KLSB, CS4 = 2·CLSB, MFS4 = 2·FFSB (vertical); KS6 = KLSB·(R(12)/2)²,
+/// CS6 = CLSB·(R(12)/2)², MFS6 = FFSB·R(12)/2 (roll). Continuous at |S| = mfs.
+struct FrictionSnubber {
+  double ks = 0.0;   // lb/in or in.lb/rad
+  double cs = 0.0;   // lb.s/in or in.lb.s/rad
+  double mfs = 0.0;  // lb or in.lb
+  struct Out {
+    double force = 0.0;
+    double disr_next = 0.0;
+    bool slipping = false;
+  };
+  Out evaluate(double d, double dd, double disr) const {
+    Out o;
+    if (ks == 0.0) {
+      o.force = cs * dd;
+      o.disr_next = d;
+      return o;
+    }
+    const double s = ks * (d - disr);
+    const double capped = std::clamp(s, -mfs, mfs);
+    o.slipping = capped != s;
+    o.force = capped + cs * dd;
+    o.disr_next = o.slipping ? d - capped / ks : disr;
+    return o;
+  }
+};
+
+/// Vertical truck suspension, springs 4 and 10 (Section 3.3.2 paths A-B-C-D, Fig. 3.7):
+///   F = k·d + c·ḋ + hyd(ḋ) + snubber(d, ḋ, disr),  then
+///   F = 0 when d <= 0 (centre plate / truck lift) or when the sum is negative.
+/// d = compression, in. k = K(4), c = C(4), hyd = 2·CHS4 on the down stroke.
+struct VerticalSuspension {
+  double k = 0.0;  // K(4), lb/in
+  double c = 0.0;  // C(4), lb.s/in
+  HydraulicSnubber hydraulic;  // c = 2·CHS4 = 4·CHSB (Path A-B writes C(4) + 2*CHS4)
+  FrictionSnubber snubber;     // KS4, CS4, MFS4
+  FrictionSnubber::Out evaluate(double d, double dd, double disr) const {
+    FrictionSnubber::Out o = snubber.evaluate(d, dd, disr);
+    double f = k * d + c * dd + hydraulic.force(dd) + o.force;
+    if (d <= 0.0 || f < 0.0) f = 0.0;
+    o.force = f;
+    return o;
+  }
+};
+
+/// Slip memory of the roll snubber: deflection beyond contact at zero slider force,
+/// and the side (+1/-1, 0 = inside the gap) it belongs to.
+struct RollMemory {
+  double disr = 0.0;
+  int side = 0;
+};
+
+/// Tri-linear truck roll with snubbers, springs 6 and 12 (Sections 3.3.1, 3.3.2, Figs 3.5, 3.8).
+/// d = truck roll - carbody section roll, rad; s = sign(d); e = d - gap·s.
+///   |d| <= gap  (A-A, centre plate rocking): F = kcp·d + ccp·ḋ; snubbers inactive
+///   |d| >  gap  (B-B, side bearing contact):
+///       F = kcp·gap·s + k·e + c·ḋ + hyd(ḋ, s) + snubber(e, ḋ, disr)
+///       with disr = 0 at first contact on that side
+///   then |F| <= mcpl (C-C, centre plate lift: MCPL = C1·R(10)/2).
+/// The spring part is continuous at |d| = gap; the damping switches ccp -> c there.
+struct TruckRoll {
+  double kcp = 0.0;   // KCP6, in.lb/rad
+  double ccp = 0.0;   // CCP6, in.lb.s/rad
+  double gap = 0.0;   // GAPB, rad
+  double k = 0.0;     // K(6), in.lb/rad
+  double c = 0.0;     // C(6), in.lb.s/rad
+  HydraulicSnubber hydraulic;  // CHS6 = CHSB·(R(11)/2)²
+  FrictionSnubber snubber;     // KS6, CS6, MFS6
+  double mcpl = 0.0;  // MCPL, in.lb
+  struct Out {
+    double force = 0.0;
+    RollMemory next;
+    bool lifted = false;  // limited by MCPL
+  };
+  Out evaluate(double d, double dd, RollMemory mem) const {
+    Out o;
+    double f = 0.0;
+    if (std::abs(d) <= gap) {
+      f = kcp * d + ccp * dd;
+      o.next = RollMemory{};
+    } else {
+      const double s = sign_of(d);
+      const int side = s > 0.0 ? 1 : -1;
+      const double e = d - gap * s;
+      const double disr = mem.side == side ? mem.disr : 0.0;
+      const FrictionSnubber::Out sn = snubber.evaluate(e, dd, disr);
+      f = kcp * gap * s + k * e + c * dd + hydraulic.force(dd, s) + sn.force;
+      o.next = RollMemory{sn.disr_next, side};
+    }
+    if (std::abs(f) > mcpl) {
+      f = std::clamp(f, -mcpl, mcpl);
+      o.lifted = true;
+    }
+    o.force = f;
+    return o;
+  }
+};
+
+}  // namespace frate::elements

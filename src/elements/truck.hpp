@@ -1,0 +1,120 @@
+#pragma once
+// One three-piece truck: springs 1-6 (B truck) or 7-12 (A truck) of Section 4.1,
+// and the truck's own equations of motion. FRATX1 and FRATF1 use this one model;
+// where the 1981 programs differed, the difference is a CompatProfile switch applied
+// when the parameters are built (src/model/build_model.cpp), never a second copy.
+//
+// Coordinates (reconstruction FRATX1.md §1): x lateral, z up, roll φ positive when
+// the right side goes up (dz = +x·φ, dx = -z·φ). Left wheel at x = -R(1)/2.
+
+#include "elements/force_elements.hpp"
+
+namespace frate::elements {
+
+/// Truck parameters (B shown; A uses 7..12, R(3), GAPA, GAGEA, KFCA, ...).
+struct TruckParams {
+  double mass = 0.0;          // M(1), lb.s²/in
+  double roll_inertia = 0.0;  // INERT(1), in.lb.s²
+  double half_wheel_span = 0.0;  // R(1)/2, in
+  double haxl_half = 0.0;        // HAXL/2, in: lever of F2 below the truck c.g.
+  double htrk_half = 0.0;        // HTRK/2, in: spring-5 truck point above the c.g.
+  double f5_roll_lever = 0.0;    // lever of F5 in the truck roll equation, in
+  CompressionOnly wheel_left;    // spring 1: K(1), C(1)
+  BilinearLateral lateral;       // spring 2: K(2), KFCB, GAGEB, C(2)
+  CompressionOnly wheel_right;   // spring 3: K(3), C(3)
+  VerticalSuspension vertical;   // spring 4: K(4), C(4), 2·CHS4, KS4/CS4/MFS4
+  LinearSpringDamper lateral_suspension;  // spring 5: K(5), C(5)
+  TruckRoll roll;                // spring 6: KCP6, CCP6, GAPB, K(6), C(6), CHS6, KS6.., MCPL
+  bool wheel_damper_sees_rail_rate = true;  // CompatProfile switch
+};
+
+/// Slip memory of one truck, committed at accepted steps.
+struct TruckMemory {
+  double disr4 = 0.0;  // zero-force deflection of the vertical friction snubber, in
+  RollMemory roll;     // roll snubber
+};
+
+/// Motion the truck's springs see.
+struct TruckKinematics {
+  double x = 0, z = 0, phi = 0, xd = 0, zd = 0, phid = 0;  // truck X1, Z1, φ1 and rates
+  double zi_left = 0, zi_lat = 0, zi_right = 0;            // ZI(1), ZI(2), ZI(3), in
+  double zid_left = 0, zid_lat = 0, zid_right = 0;         // their rates, in/s
+  double z_cp = 0, zd_cp = 0;      // carbody centre plate point, vertical (incl. modal), in
+  double x_cp = 0, xd_cp = 0;      // carbody spring-5 point, lateral (incl. modal), in
+  double phi_cp = 0, phid_cp = 0;  // carbody section roll at the truck (incl. modal), rad
+};
+
+/// Forces of one truck.
+struct TruckForces {
+  double f[6] = {0, 0, 0, 0, 0, 0};  // F(1..6) as printed: wheel L, lateral, wheel R, vertical,
+                                     // lateral suspension (on carbody), roll (on carbody)
+  double gen_x = 0, gen_z = 0, gen_phi = 0;  // generalized forces on the truck (no gravity)
+  TruckMemory next;                  // memory to commit if this is an accepted state
+};
+
+/// The truck's generalized forces from its printed forces F(1..6):
+///   gen_x = F2 - F5, gen_z = F1 + F3 - F4 (gravity apart),
+///   gen_phi = (R1/2)(F3 - F1) + (HAXL/2)·F2 + lever5·F5 - F6.
+inline void truck_generalized(const TruckParams& p, const double* f, double& gen_x,
+                              double& gen_z, double& gen_phi) {
+  gen_x = f[1] - f[4];
+  gen_z = f[0] + f[2] - f[3];
+  gen_phi = p.half_wheel_span * (f[2] - f[0]) + p.haxl_half * f[1] + p.f5_roll_lever * f[4] - f[5];
+}
+
+/// Springs 1-6 and the truck's generalized forces.
+///   d1 = ZI1 - (Z1 - (R1/2)φ1)                 F1 compression-only
+///   d3 = ZI3 - (Z1 + (R1/2)φ1)                 F3 compression-only
+///   β = (ZI3 - ZI1)/R1, XI = ZI2 - (HAXL/2)β, d2 = XI - (X1 + (HAXL/2)φ1)   F2 bilinear
+///   d4 = Z1 - z_cp                             F4 vertical suspension (on carbody, up)
+///   d5 = (X1 - (HTRK/2)φ1) - x_cp              F5 = K5·d5 + C5·ḋ5 (on carbody)
+///   d6 = φ1 - φ_cp                             F6 tri-linear roll (on carbody)
+/// Truck: gen_x = F2 - F5, gen_z = F1 + F3 - F4,
+///        gen_phi = (R1/2)(F3 - F1) + (HAXL/2)·F2 + lever5·F5 - F6.
+inline TruckForces truck_forces(const TruckParams& p, const TruckKinematics& k,
+                                const TruckMemory& mem) {
+  TruckForces out;
+  const double a = p.half_wheel_span;
+  const double rail = p.wheel_damper_sees_rail_rate ? 1.0 : 0.0;
+  // wheels
+  const double d1 = k.zi_left - (k.z - a * k.phi);
+  const double dd1 = rail * k.zid_left - (k.zd - a * k.phid);
+  const double d3 = k.zi_right - (k.z + a * k.phi);
+  const double dd3 = rail * k.zid_right - (k.zd + a * k.phid);
+  const double f1 = p.wheel_left.force(d1, dd1);
+  const double f3 = p.wheel_right.force(d3, dd3);
+  // wheel/rail lateral
+  const double two_a = 2.0 * a;
+  const double beta = two_a > 0.0 ? (k.zi_right - k.zi_left) / two_a : 0.0;
+  const double betad = two_a > 0.0 ? (k.zid_right - k.zid_left) / two_a : 0.0;
+  const double xi = k.zi_lat - p.haxl_half * beta;
+  const double xid = k.zid_lat - p.haxl_half * betad;
+  const double d2 = xi - (k.x + p.haxl_half * k.phi);
+  const double dd2 = rail * xid - (k.xd + p.haxl_half * k.phid);
+  const double f2 = p.lateral.force(d2, dd2);
+  // vertical suspension
+  const double d4 = k.z - k.z_cp;
+  const double dd4 = k.zd - k.zd_cp;
+  const FrictionSnubber::Out v = p.vertical.evaluate(d4, dd4, mem.disr4);
+  const double f4 = v.force;
+  // lateral suspension
+  const double d5 = (k.x - p.htrk_half * k.phi) - k.x_cp;
+  const double dd5 = (k.xd - p.htrk_half * k.phid) - k.xd_cp;
+  const double f5 = p.lateral_suspension.force(d5, dd5);
+  // roll
+  const TruckRoll::Out r = p.roll.evaluate(k.phi - k.phi_cp, k.phid - k.phid_cp, mem.roll);
+  const double f6 = r.force;
+
+  out.f[0] = f1;
+  out.f[1] = f2;
+  out.f[2] = f3;
+  out.f[3] = f4;
+  out.f[4] = f5;
+  out.f[5] = f6;
+  truck_generalized(p, out.f, out.gen_x, out.gen_z, out.gen_phi);
+  out.next.disr4 = v.disr_next;
+  out.next.roll = r.next;
+  return out;
+}
+
+}  // namespace frate::elements

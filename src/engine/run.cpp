@@ -1,0 +1,159 @@
+// The run loop: statics, then fixed-step RK4 to STOPTM. Storage for every frame is
+// allocated before the loop; the loop itself allocates nothing and writes nothing.
+
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "engine/rk4.hpp"
+#include "frate/run.hpp"
+#include "model/model_core.hpp"
+
+namespace frate {
+
+namespace {
+
+constexpr double time_eps = 1e-9;
+constexpr int max_separations = 100;
+
+bool in_window(double t, double from, double to) { return t >= from - time_eps && t <= to + time_eps; }
+
+Frame sized_frame(const Model& m) {
+  Frame f;
+  f.y.assign(m.n_state(), 0.0);
+  f.ydot.assign(m.n_state(), 0.0);
+  f.force.assign(m.n_force, 0.0);
+  f.zi.assign(6, 0.0);
+  f.zid.assign(6, 0.0);
+  return f;
+}
+
+void fill(Frame& f, double t, const std::vector<double>& y, const std::vector<double>& ydot,
+          const Workspace& ws) {
+  f.t = t;
+  std::copy(y.begin(), y.end(), f.y.begin());
+  std::copy(ydot.begin(), ydot.end(), f.ydot.begin());
+  std::copy(ws.force.begin(), ws.force.end(), f.force.begin());
+  std::copy(ws.zi.begin(), ws.zi.end(), f.zi.begin());
+  std::copy(ws.zid.begin(), ws.zid.end(), f.zid.begin());
+}
+
+/// Index of the first non-finite or unbounded entry of y or ydot, or -1.
+int blown_entry(const std::vector<double>& y, const std::vector<double>& ydot, double limit) {
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (!std::isfinite(y[i]) || std::abs(y[i]) > limit || !std::isfinite(ydot[i])) return static_cast<int>(i);
+  return -1;
+}
+
+// springs that are reset to zero instead of pulling (Section 4.1): 1, 3, 4, 7, 9, 10
+constexpr int separating_springs[] = {0, 2, 3, 6, 8, 9};
+
+}  // namespace
+
+RunOptions default_run_options(const Input& in) {
+  RunOptions o;
+  o.print_every_steps = in.contrl.iprint > 0 ? in.contrl.iprint : 1;
+  o.store_from_s = in.contrl.startm;
+  o.store_to_s = in.contrl.stoptm;
+  o.debug_frames = in.contrl.debug;
+  o.debug_from_s = in.contrl.stardb;
+  o.debug_to_s = in.contrl.stopdb;
+  return o;
+}
+
+Results run(const Input& input, const CompatProfile& compat, const RunOptions& options) {
+  const Model m = build_model(input, compat);
+  return run(m, options);
+}
+
+Results run(const Model& m, const RunOptions& o) {
+  Results res;
+  State s = static_equilibrium(m);
+  res.initial_deflections = initial_deflections(m, s);
+
+  const int n = m.n_state();
+  const double h = m.deltat;
+  const long n_steps = m.n_steps;
+  const int every = o.print_every_steps > 0 ? o.print_every_steps : 1;
+
+  // preallocate every frame the schedule will store
+  long n_hist = 0, n_dbg = 0;
+  for (long i = 0; i <= n_steps; ++i) {
+    const double t = static_cast<double>(i) * h;
+    if (i % every == 0 && in_window(t, o.store_from_s, o.store_to_s)) ++n_hist;
+    if (o.debug_frames && in_window(t, o.debug_from_s, o.debug_to_s)) ++n_dbg;
+  }
+  res.history.assign(n_hist, sized_frame(m));
+  res.debug.assign(n_dbg, sized_frame(m));
+  res.separations.reserve(max_separations);
+  long i_hist = 0, i_dbg = 0;
+
+  Workspace ws(m);
+  Rk4 rk4(n);
+  std::vector<double>& y = s.y;
+  std::vector<double> k1(n, 0.0);
+  std::vector<double> prev_force(m.n_force, 0.0);
+  const int eta = m.dof.eta;
+  ws.eta_lag[0] = y[2 * eta + 1];  // the lag starts from the static modal state
+  ws.etad_lag[0] = y[2 * eta];
+
+  // the evaluation at t = 0 (k1 of the first step)
+  derivatives(m, s.slip, 0.0, y.data(), k1.data(), ws);
+  if (m.compat.first_step_uses_initial_forces) {
+    // the 1981 force array as initialised: no roll, lateral suspension or lading X/φ forces
+    ws.force[4] = ws.force[5] = ws.force[10] = ws.force[11] = 0.0;
+    for (int i = 0; i < m.n_lading; ++i) {
+      ws.force[m.lading_force(i) + 1] = 0.0;
+      ws.force[m.lading_force(i) + 2] = 0.0;
+    }
+    derivatives_from_forces(m, y.data(), ws.force.data(), ws.hunt.data(), k1.data());
+  }
+  auto store = [&](long step, double t) {
+    if (step % every == 0 && in_window(t, o.store_from_s, o.store_to_s) && i_hist < n_hist)
+      fill(res.history[i_hist++], t, y, k1, ws);
+    if (o.debug_frames && in_window(t, o.debug_from_s, o.debug_to_s) && i_dbg < n_dbg)
+      fill(res.debug[i_dbg++], t, y, k1, ws);
+  };
+  auto check = [&](double t) {
+    const int bad = blown_entry(y, k1, o.blowup_limit);
+    if (bad < 0) return false;
+    const int dof = bad / 2;
+    Failure f;
+    f.t = t;
+    f.dof = m.dof_names[dof];
+    f.message = fmt::format("the run blew up at t = {:.4f} s: {} {} is {}", t, m.dof_names[dof],
+                            bad % 2 == 0 ? "velocity" : "displacement", y[bad]);
+    res.failure = f;
+    return true;
+  };
+  store(0, 0.0);
+  std::copy(ws.force.begin(), ws.force.end(), prev_force.begin());
+
+  auto sys = [&](double t, const double* yy, double* dd) { derivatives(m, s.slip, t, yy, dd, ws); };
+  if (!check(0.0)) {
+    for (long step = 1; step <= n_steps; ++step) {
+      const double t0 = static_cast<double>(step - 1) * h;
+      const double t = static_cast<double>(step) * h;
+      rk4.step_from(sys, t0, y.data(), h, k1.data());
+      s.t = t;
+      res.steps = step;
+      // the evaluation at the accepted state: printed forces, and k1 of the next step
+      derivatives(m, s.slip, t, y.data(), k1.data(), ws);
+      s.slip = ws.slip_next;  // commit the slip memory
+      for (int k : separating_springs) {
+        if (prev_force[k] > 0.0 && ws.force[k] == 0.0 &&
+            static_cast<int>(res.separations.size()) < max_separations)
+          res.separations.push_back({k + 1, t});
+      }
+      std::copy(ws.force.begin(), ws.force.end(), prev_force.begin());
+      if (check(t)) break;
+      store(step, t);
+    }
+  }
+  res.history.resize(i_hist);
+  res.debug.resize(i_dbg);
+  return res;
+}
+
+}  // namespace frate
