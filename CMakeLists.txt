@@ -96,3 +96,20 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND EXISTS ${CMAKE_SOURCE_DIR}/fuzz/fuz
   target_link_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address)
   target_link_libraries(fuzz_namelist PRIVATE frate_lib)
 endif()
+
+# ---- sweeps over MPI ranks (issue 7; optional, on when MPI is found) ---------
+find_package(MPI COMPONENTS CXX QUIET)
+include(CMakeDependentOption)
+cmake_dependent_option(FRATE_WITH_MPI "Spread frate sweep over MPI ranks (Open MPI)" ON "MPI_CXX_FOUND" OFF)
+if(FRATE_WITH_MPI)
+  target_link_libraries(frate_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(frate_lib PRIVATE FRATE_HAVE_MPI=1)
+  if(FRATE_BUILD_TESTS AND MPIEXEC_EXECUTABLE)
+    # a real study under 2 ranks gives the same study.csv as one process
+    add_test(NAME sweep_mpi_2_ranks
+      COMMAND ${CMAKE_COMMAND} -DFRATE=$<TARGET_FILE:frate> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+        -DDECK=${CMAKE_SOURCE_DIR}/examples/fradx1.nml -DSTUDY=${CMAKE_SOURCE_DIR}/tests/sweep/mpi_study.toml
+        -DOUT=${CMAKE_BINARY_DIR}/sweep_mpi -P ${CMAKE_SOURCE_DIR}/tests/sweep/mpi_compare.cmake)
+  endif()
+endif()
+# ---- end of the MPI block ----------------------------------------------------

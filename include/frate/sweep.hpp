@@ -1,0 +1,307 @@
+#pragma once
+// Studies: one base deck, a study file (TOML) that varies deck variables by
+// their FORTRAN names, and a table of metrics per case. `frate sweep` is the
+// command; this header is the library underneath it:
+//
+//   parse_study()      study file -> Study (the variables resolved to values)
+//   expand_cases()     Study -> the cases (grid, zip or random design)
+//   make_case_runner() base deck + Study -> a function that runs one case
+//   run_cases()        the cases on a pool of threads, results in case order
+//   MpiSession         the same spread over MPI ranks (optional feature)
+//   write_study_*()    study.csv, study.json and the metric plots
+//
+// A case is a pure function of the base deck, the study and its own values,
+// so the results do not depend on the number of workers or ranks, nor on the
+// order in which the cases finish. docs/sweep.md describes the study file.
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "frate/compat.hpp"
+#include "frate/input.hpp"
+#include "frate/track.hpp"
+
+namespace frate {
+
+// ---------------------------------------------------------------------------
+// the study
+
+enum class Design {
+  grid,    // the cartesian product of the value lists, the first variable slowest
+  zip,     // parallel lists of one length: case i takes the i-th value of each
+  random,  // `samples` draws from each variable's distribution, seeded
+};
+
+std::string_view design_name(Design d);  // "grid" / "zip" / "random"
+
+struct Distribution {
+  enum class Kind { uniform, normal };
+  Kind kind = Kind::uniform;
+  double a = 0.0;  // uniform: low;  normal: mean
+  double b = 1.0;  // uniform: high; normal: standard deviation
+};
+
+/// Track quantities a study may vary besides the deck variables. Varying one,
+/// or giving a [track] table, derives the RECSIN inputs of each case (track.hpp).
+inline constexpr std::string_view k_track_speed = "speed_mph";
+inline constexpr std::string_view k_track_rail_length = "rail_length_ft";
+
+/// One varied quantity.
+struct StudyVariable {
+  std::string name;                         // "K(4)", "FFSB", or speed_mph / rail_length_ft
+  std::vector<double> values;               // grid, zip: the resolved values
+  std::optional<Distribution> distribution;  // random
+  bool is_track() const { return name == k_track_speed || name == k_track_rail_length; }
+};
+
+/// A fixed setting applied to every case before the varied values.
+struct StudySetting {
+  std::string name;  // deck variable, e.g. "STOPTM", "DEBUG"
+  double value = 0.0;
+};
+
+enum class Statistic {
+  min,           // smallest value over STARTM..STOPTM
+  max,           // largest value
+  peak_to_peak,  // max - min
+  rms,           // root mean square over the stored frames
+  peak,          // largest |value|
+};
+
+std::string_view statistic_name(Statistic s);  // "min" "max" "p2p" "rms" "peak"
+
+struct MetricSpec {
+  enum class Kind {
+    channel,         // a statistic of one output channel
+    separations,     // the number of separations the run lists (the first 100)
+    min_wheel_load,  // smallest vertical wheel force / its static value, all wheels
+  };
+  Kind kind = Kind::channel;
+  std::string channel;  // Kind::channel: "G.C" (IPLOT group.curve) or a channel key
+  Statistic stat = Statistic::max;
+  /// The CSV column: "peak(3.4)", "separations", "min_wheel_load".
+  std::string name() const;
+};
+
+struct Study {
+  std::string source;  // study file name, for messages
+  std::string title;   // optional
+  Design design = Design::grid;
+  Fidelity fidelity = Fidelity::documented;  // compat = "1981" selects compat1981
+  int samples = 0;          // random: number of cases
+  std::uint64_t seed = 1;   // random
+  std::vector<StudyVariable> variables;  // in the order of the study file
+  std::vector<StudySetting> settings;    // [set]
+  std::optional<JointedTrack> track;     // [track], or implied by a varied track quantity
+  std::vector<MetricSpec> metrics;
+};
+
+/// Parses a study file (TOML). The layout is in docs/sweep.md. Deck variable
+/// names are upper-cased but checked only against a deck (make_case_runner()).
+/// Throws InputError "FILE:LINE:COL: ...: problem" for anything it cannot
+/// accept, and Error when frate was built without toml++.
+Study parse_study(std::string_view text, const std::string& file_name);
+
+/// Reads the file, then parse_study(). Throws IoError when it cannot be read.
+Study read_study(const std::string& path);
+
+/// "start:stop:step", stop included when it falls on the grid (within 1e-9 of a
+/// step). Values are start + i*step, so they do not accumulate round-off.
+/// Throws InputError (problem only) for a zero step, a step of the wrong sign or
+/// more than 10^7 values.
+std::vector<double> parse_range(std::string_view text);
+
+// ---------------------------------------------------------------------------
+// cases
+
+struct Case {
+  int id = 0;                  // 1-based, the row of study.csv
+  std::vector<double> values;  // one per Study::variables, in that order
+};
+
+/// The cases of a study, in id order. Throws InputError when zip lists differ in
+/// length, a random study has no samples, or a grid has more than 10^7 cases.
+std::vector<Case> expand_cases(const Study& study);
+
+/// splitmix64: the one generator of random designs, identical on every platform.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next();
+  double uniform01();    // [0, 1), 53 bits
+  double standard_normal();  // Marsaglia's polar method (only sqrt and log)
+
+ private:
+  std::uint64_t state_;
+  bool have_spare_ = false;
+  double spare_ = 0.0;
+};
+
+// ---------------------------------------------------------------------------
+// running
+
+enum class CaseStatus {
+  ok,
+  input_error,  // the case's deck was rejected (InputError)
+  blow_up,      // the run failed numerically (Results::failure, NumericalError)
+  error,        // anything else
+};
+
+std::string_view case_status_name(CaseStatus s);  // "ok" "input_error" "blow_up" "error"
+
+struct CaseResult {
+  int id = 0;
+  CaseStatus status = CaseStatus::ok;
+  std::string message;          // empty when ok
+  std::vector<double> metrics;  // one per Study::metrics; empty unless ok
+};
+
+/// Runs one case and returns its metrics, one per Study::metrics. A failure is
+/// an exception: InputError, NumericalError or any other. Must be safe to call
+/// from several threads at once.
+using CaseRunner = std::function<std::vector<double>(const Case&)>;
+
+/// Called on the thread that called run_cases(), about 5 times a second and
+/// once at the end, with the number of cases finished so far.
+using ProgressTick = std::function<void(int done)>;
+
+/// Runs every case on `jobs` threads (0: the hardware concurrency). Never
+/// throws for a failing case: it is recorded with its message. Results are in
+/// the order of `cases`.
+std::vector<CaseResult> run_cases(const std::vector<Case>& cases, const CaseRunner& runner,
+                                  int jobs, const ProgressTick& tick = {});
+
+/// Runs one case through `runner`, turning an exception into a status.
+CaseResult run_one_case(const Case& c, const CaseRunner& runner);
+
+/// The unit and title of each metric, from the channel table of the program.
+struct MetricInfo {
+  std::string name;   // MetricSpec::name()
+  std::string title;  // e.g. "peak of ROLL RESPONSE, CARBODY CG"
+  std::string unit;   // e.g. "deg"; "-" for counts and fractions
+  std::string channel_key;  // empty unless a channel metric
+};
+
+/// Describes the metrics for a program. Throws InputError for an unknown channel.
+std::vector<MetricInfo> describe_metrics(const Study& study, Program program);
+
+/// Applies the study's settings, a case's values and the track to a copy of
+/// `base`, then validates it. Throws InputError.
+Input case_input(const Input& base, const Study& study, const Case& c);
+
+/// The runner that simulates each case: case_input(), then the model and the run
+/// in the study's fidelity, then the metrics over the stored history. Checks
+/// every variable name and channel against `base` first (throws InputError).
+/// Throws Error when frate was built without the simulation engine.
+CaseRunner make_case_runner(const Input& base, const Study& study);
+
+/// The distinct channels the metrics name, in order of first use.
+std::vector<std::string> study_channels(const Study& study);
+
+/// What the metrics of one finished run are computed from (exposed for tests):
+/// the values of each channel, the separation count and the wheel loads
+/// against their static values.
+struct RunDigest {
+  std::vector<std::vector<double>> channel_values;  // per study_channels() entry, per frame
+  int separations = 0;
+  std::vector<std::vector<double>> wheel_loads;     // per wheel, per frame, lb
+  std::vector<double> wheel_static;                 // per wheel, lb
+};
+std::vector<double> compute_metrics(const Study& study, const RunDigest& digest);
+
+// ---------------------------------------------------------------------------
+// MPI
+
+/// MPI_Init_thread / MPI_Finalize around a sweep. Construct one only when
+/// mpi_launched() says mpirun started this process.
+class MpiSession {
+ public:
+  /// Throws Error when frate was built without MPI.
+  MpiSession();
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  int local_size() const { return local_size_; }  // ranks on this node
+
+  /// Case i (0-based) runs on rank i % size, on `jobs` threads there. Rank 0
+  /// returns every result in case order; the other ranks return an empty vector.
+  /// `tick` is called on rank 0 only, with the cases done on all ranks.
+  std::vector<CaseResult> run_cases(const std::vector<Case>& cases, const CaseRunner& runner,
+                                    int jobs, const ProgressTick& tick = {}) const;
+
+ private:
+  int rank_ = 0, size_ = 1, local_size_ = 1;
+};
+
+/// True when frate was built with MPI.
+bool have_mpi();
+
+/// True when mpirun (Open MPI, or a PMI launcher) started this process.
+bool mpi_launched();
+
+/// Results as bytes and back, for gathering over MPI (same byte order assumed).
+std::string serialize_results(const std::vector<CaseResult>& results);
+std::vector<CaseResult> deserialize_results(std::string_view bytes);
+
+// ---------------------------------------------------------------------------
+// progress
+
+/// "37/45 cases, 2.4 cases/s, ETA 3 s" (rate and ETA left out until one case is done).
+std::string format_progress(int done, int total, double elapsed_s);
+
+/// Progress on a stream: redrawn in place ("\r...\x1b[K") on a terminal, and as
+/// a plain line every 10 % or 30 s otherwise.
+class ProgressMeter {
+ public:
+  ProgressMeter(std::ostream& out, bool terminal, int total);
+  void update(int done, double elapsed_s);
+  void finish(int done, double elapsed_s);  // the last line, with a newline
+
+ private:
+  std::ostream& out_;
+  bool terminal_;
+  int total_;
+  int last_done_ = -1;
+  double last_line_s_ = 0.0;
+  int last_decile_ = 0;
+};
+
+// ---------------------------------------------------------------------------
+// outputs
+
+/// study.csv: "case,<variables>,<metrics>,status,message", one row per case.
+/// Numbers in the shortest form that reads back exactly; a failed case has
+/// empty metric cells.
+void write_study_csv(const Study& study, const std::vector<Case>& cases,
+                     const std::vector<CaseResult>& results, std::ostream& out);
+
+/// study.json: the study as resolved (design, variables and their values or
+/// distributions, settings, track, metrics with units, every case's values)
+/// and the count of cases by status.
+nlohmann::json study_json(const Study& study, const std::string& base_deck,
+                          const std::vector<MetricInfo>& metrics, const std::vector<Case>& cases,
+                          const std::vector<CaseResult>& results);
+
+/// True when the study varies one quantity along a line (a grid of one
+/// variable, or a zip, plotted against its first variable).
+bool is_one_dimensional(const Study& study);
+
+/// One PNG and SVG per metric against the varied variable in `dir`
+/// (metric_<name>.png/svg). Failed cases are left out. Returns the paths
+/// written, without extension. Throws IoError.
+std::vector<std::string> write_metric_plots(const Study& study, const std::vector<MetricInfo>& metrics,
+                                            const std::vector<Case>& cases,
+                                            const std::vector<CaseResult>& results,
+                                            const std::string& dir);
+
+}  // namespace frate

@@ -1,0 +1,192 @@
+// One case of a study: the base deck with the case's values, run in the
+// study's fidelity, reduced to its metrics.
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "frate/errors.hpp"
+#include "frate/sweep.hpp"
+
+// The simulation engine is written alongside this file; until its headers are
+// in the tree, the runner reports that it is missing instead of breaking the build.
+#if __has_include("frate/model.hpp") && __has_include("frate/run.hpp")
+#define FRATE_SWEEP_HAVE_ENGINE 1
+#include "frate/channels.hpp"
+#include "frate/model.hpp"
+#include "frate/run.hpp"
+#include "frate/variables.hpp"
+#endif
+
+namespace frate {
+
+#if defined(FRATE_SWEEP_HAVE_ENGINE)
+
+namespace {
+
+// the vertical wheel-rail forces (Table 4-5 groups 4, 5; Table 5-7 groups 3, 4)
+std::vector<const Channel*> wheel_channels(Program program) {
+  const char* x1[] = {"4.1", "4.3", "5.1", "5.3"};
+  const char* f1[] = {"3.1", "3.3", "4.1", "4.3"};
+  std::vector<const Channel*> out;
+  for (const char* name : program == Program::FRATX1 ? x1 : f1) {
+    const Channel* ch = find_channel(program, name);
+    if (!ch) throw Error(fmt::format("the channel table lacks the wheel force {}", name));
+    out.push_back(ch);
+  }
+  return out;
+}
+
+// the EXCIT variables a [track] derives
+bool set_by_track(const std::string& name) {
+  for (const char* n : {"FQ", "FQDOT", "BETA", "SINEIN", "RECSIN", "PHAS(1)", "PHAS(3)", "PHAS(4)", "PHAS(6)", "PHAS"})
+    if (name == n) return true;
+  return false;
+}
+
+// checks a name against the deck, reporting it at the study file
+void check_name(const Input& base, const Study& study, const std::string& group, const std::string& name) {
+  try {
+    (void)get_variable(base, name);
+  } catch (const InputError& e) {
+    throw InputError({study.source, 0, 0, group, name}, e.problem());
+  }
+  if (study.track && set_by_track(name))
+    throw InputError({study.source, 0, 0, group, name},
+                     "the [track] derives SINEIN, RECSIN, FQ, FQDOT, BETA and PHAS(1,3,4,6); vary speed_mph instead");
+}
+
+// the wheel loads at the static state (velocities zero, no excitation)
+std::vector<double> static_wheel_loads(const Model& model, const std::vector<const Channel*>& wheels) {
+  const State s = static_equilibrium(model);
+  Workspace ws(model);
+  ws.statics = true;
+  std::vector<double> ydot(static_cast<std::size_t>(model.n_state()), 0.0);
+  derivatives(model, s.slip, 0.0, s.y.data(), ydot.data(), ws);
+  Frame f;
+  f.t = 0.0;
+  f.y = s.y;
+  f.ydot = ydot;
+  f.force = ws.force;
+  f.zi.assign(ws.zi.begin(), ws.zi.end());
+  f.zid.assign(ws.zid.begin(), ws.zid.end());
+  std::vector<double> out;
+  for (const Channel* ch : wheels) out.push_back(ch->value(model, f));
+  return out;
+}
+
+}  // namespace
+
+Input case_input(const Input& base, const Study& study, const Case& c) {
+  Input in = base;
+  for (const StudySetting& s : study.settings) set_variable(in, s.name, s.value);
+  std::optional<JointedTrack> track = study.track;
+  for (std::size_t j = 0; j < study.variables.size() && j < c.values.size(); ++j) {
+    const StudyVariable& v = study.variables[j];
+    if (v.name == k_track_speed) track->speed_mph = c.values[j];
+    else if (v.name == k_track_rail_length) track->rail_length_ft = c.values[j];
+    else set_variable(in, v.name, c.values[j]);
+  }
+  if (track) apply_jointed_track(in, *track);
+  validate(in);
+  return in;
+}
+
+std::vector<MetricInfo> describe_metrics(const Study& study, Program program) {
+  std::vector<MetricInfo> out;
+  for (const MetricSpec& m : study.metrics) {
+    MetricInfo info;
+    info.name = m.name();
+    switch (m.kind) {
+      case MetricSpec::Kind::channel: {
+        const Channel* ch = find_channel(program, m.channel);
+        if (!ch)
+          throw InputError({study.source, 0, 0, "metric", m.channel},
+                           fmt::format("no such {} channel (give \"G.C\", IPLOT group.curve, or a key)",
+                                       program_name(program)));
+        info.channel_key = std::string(ch->key);
+        info.unit = std::string(ch->unit);
+        info.title = fmt::format("{} of {}", statistic_name(m.stat), ch->title);
+        break;
+      }
+      case MetricSpec::Kind::separations:
+        info.unit = "-";
+        info.title = "separations (first 100)";
+        break;
+      case MetricSpec::Kind::min_wheel_load:
+        info.unit = "-";
+        info.title = "minimum vertical wheel load / static";
+        break;
+    }
+    out.push_back(std::move(info));
+  }
+  return out;
+}
+
+CaseRunner make_case_runner(const Input& base, const Study& study) {
+  for (const StudySetting& s : study.settings) check_name(base, study, "set", s.name);
+  for (const StudyVariable& v : study.variables)
+    if (!v.is_track()) check_name(base, study, "variables", v.name);
+  (void)describe_metrics(study, base.program);  // every channel exists
+
+  std::vector<const Channel*> channels;
+  bool wheels_needed = false;
+  for (const std::string& name : study_channels(study)) channels.push_back(find_channel(base.program, name));
+  for (const MetricSpec& m : study.metrics)
+    if (m.kind == MetricSpec::Kind::min_wheel_load) wheels_needed = true;
+  std::vector<const Channel*> wheels;
+  if (wheels_needed) wheels = wheel_channels(base.program);
+  const CompatProfile profile = compat_profile(study.fidelity, base.program);
+
+  return [base, study, channels, wheels, profile](const Case& c) -> std::vector<double> {
+    const Input in = case_input(base, study, c);
+    const Model model = build_model(in, profile);
+    const Results res = run(model, default_run_options(in));
+    if (res.failure) throw NumericalError(res.failure->t, res.failure->dof, res.failure->message);
+
+    RunDigest d;
+    d.separations = static_cast<int>(res.separations.size());
+    const double t0 = in.contrl.startm - 1e-9, t1 = in.contrl.stoptm + 1e-9;
+    auto in_window = [&](const Frame& f) { return f.t >= t0 && f.t <= t1; };
+    for (const Channel* ch : channels) {
+      std::vector<double> v;
+      v.reserve(res.history.size());
+      for (const Frame& f : res.history)
+        if (in_window(f)) v.push_back(ch->value(model, f));
+      d.channel_values.push_back(std::move(v));
+    }
+    if (!wheels.empty()) {
+      d.wheel_static = static_wheel_loads(model, wheels);
+      for (const Channel* ch : wheels) {
+        std::vector<double> v;
+        for (const Frame& f : res.history)
+          if (in_window(f)) v.push_back(ch->value(model, f));
+        d.wheel_loads.push_back(std::move(v));
+      }
+    }
+    return compute_metrics(study, d);
+  };
+}
+
+#else
+
+Input case_input(const Input&, const Study&, const Case&) {
+  throw Error("frate was built without the simulation engine (frate/model.hpp, frate/run.hpp)");
+}
+
+std::vector<MetricInfo> describe_metrics(const Study& study, Program) {
+  std::vector<MetricInfo> out;
+  for (const MetricSpec& m : study.metrics) out.push_back({m.name(), m.name(), "-", ""});
+  return out;
+}
+
+CaseRunner make_case_runner(const Input&, const Study&) {
+  return [](const Case&) -> std::vector<double> {
+    throw Error("frate was built without the simulation engine (frate/model.hpp, frate/run.hpp)");
+  };
+}
+
+#endif
+
+}  // namespace frate

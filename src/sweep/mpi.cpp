@@ -1,0 +1,170 @@
+// Sweeps over MPI ranks. Case i runs on rank i % size; each rank runs its
+// share on its own thread pool, and only the calling (main) thread of a rank
+// talks MPI (MPI_THREAD_FUNNELED). While they run, the other ranks send their
+// count of finished cases to rank 0 (for the progress line); when done they
+// send their results, which rank 0 puts back in case order.
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "frate/errors.hpp"
+#include "frate/sweep.hpp"
+
+#if defined(FRATE_HAVE_MPI)
+#include <mpi.h>
+#endif
+
+namespace frate {
+
+bool mpi_launched() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+#if defined(FRATE_HAVE_MPI)
+
+namespace {
+
+constexpr int k_tag_progress = 71;
+constexpr int k_tag_results = 72;
+
+void check(int rc, const char* what) {
+  if (rc != MPI_SUCCESS) throw Error(fmt::format("MPI: {} failed (error {})", what, rc));
+}
+
+}  // namespace
+
+bool have_mpi() { return true; }
+
+MpiSession::MpiSession() {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (initialized) throw Error("MPI: already initialised in this process");
+  int provided = 0;
+  check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  MPI_Comm node;
+  if (MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node) == MPI_SUCCESS) {
+    MPI_Comm_size(node, &local_size_);
+    MPI_Comm_free(&node);
+  }
+}
+
+MpiSession::~MpiSession() {
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized) MPI_Finalize();
+}
+
+std::vector<CaseResult> MpiSession::run_cases(const std::vector<Case>& cases, const CaseRunner& runner,
+                                              int jobs, const ProgressTick& tick) const {
+  // this rank's share
+  std::vector<Case> mine;
+  for (std::size_t i = static_cast<std::size_t>(rank_); i < cases.size(); i += static_cast<std::size_t>(size_))
+    mine.push_back(cases[i]);
+
+  if (rank_ != 0) {
+    // progress to rank 0: one int, at most one message in flight
+    MPI_Request req = MPI_REQUEST_NULL;
+    int sent = -1, sending = 0;
+    const auto local = frate::run_cases(mine, runner, jobs, [&](int done) {
+      int flag = 1;
+      if (req != MPI_REQUEST_NULL) MPI_Test(&req, &flag, MPI_STATUS_IGNORE);
+      if (flag && done != sent) {
+        sending = done;
+        MPI_Isend(&sending, 1, MPI_INT, 0, k_tag_progress, MPI_COMM_WORLD, &req);
+        sent = done;
+      }
+    });
+    if (req != MPI_REQUEST_NULL) MPI_Wait(&req, MPI_STATUS_IGNORE);
+    const std::string bytes = serialize_results(local);
+    check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, k_tag_results, MPI_COMM_WORLD),
+          "MPI_Send");
+    return {};
+  }
+
+  // rank 0: its own share, listening to the others' progress meanwhile
+  std::vector<int> done_by(static_cast<std::size_t>(size_), 0);
+  auto drain_progress = [&] {
+    for (;;) {
+      int flag = 0;
+      MPI_Status st;
+      MPI_Iprobe(MPI_ANY_SOURCE, k_tag_progress, MPI_COMM_WORLD, &flag, &st);
+      if (!flag) return;
+      int d = 0;
+      MPI_Recv(&d, 1, MPI_INT, st.MPI_SOURCE, k_tag_progress, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      done_by[static_cast<std::size_t>(st.MPI_SOURCE)] = d;
+    }
+  };
+  auto total_done = [&] {
+    int s = 0;
+    for (int d : done_by) s += d;
+    return s;
+  };
+  const auto local = frate::run_cases(mine, runner, jobs, [&](int done) {
+    done_by[0] = done;
+    drain_progress();
+    if (tick) tick(total_done());
+  });
+
+  std::vector<CaseResult> all(cases.size());
+  for (std::size_t k = 0; k < local.size(); ++k) all[k * static_cast<std::size_t>(size_)] = local[k];
+
+  // the others' results; their progress messages come before them
+  int pending = size_ - 1;
+  while (pending > 0) {
+    // polling with a nap, so that a waiting rank 0 leaves its cores to the others
+    MPI_Status st;
+    int flag = 0;
+    check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+    if (!flag) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      continue;
+    }
+    const auto src = static_cast<std::size_t>(st.MPI_SOURCE);
+    if (st.MPI_TAG == k_tag_progress) {
+      int d = 0;
+      MPI_Recv(&d, 1, MPI_INT, st.MPI_SOURCE, k_tag_progress, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      done_by[src] = d;
+    } else {
+      int count = 0;
+      MPI_Get_count(&st, MPI_BYTE, &count);
+      std::string bytes(static_cast<std::size_t>(count), '\0');
+      check(MPI_Recv(bytes.data(), count, MPI_BYTE, st.MPI_SOURCE, k_tag_results, MPI_COMM_WORLD,
+                     MPI_STATUS_IGNORE),
+            "MPI_Recv");
+      const auto theirs = deserialize_results(bytes);
+      for (std::size_t k = 0; k < theirs.size(); ++k) {
+        const std::size_t i = src + k * static_cast<std::size_t>(size_);
+        if (i < all.size()) all[i] = theirs[k];
+      }
+      done_by[src] = static_cast<int>(theirs.size());
+      --pending;
+    }
+    if (tick) tick(total_done());
+  }
+  return all;
+}
+
+#else
+
+bool have_mpi() { return false; }
+
+MpiSession::MpiSession() { throw Error("frate was built without MPI (libopenmpi-dev)"); }
+
+MpiSession::~MpiSession() = default;
+
+std::vector<CaseResult> MpiSession::run_cases(const std::vector<Case>& cases, const CaseRunner& runner,
+                                              int jobs, const ProgressTick& tick) const {
+  return frate::run_cases(cases, runner, jobs, tick);
+}
+
+#endif
+
+}  // namespace frate

@@ -1,0 +1,93 @@
+// The pool: `jobs` threads take the next case from one counter and store its
+// result in its own slot, so the results are in case order whatever the
+// number of threads and whatever order the cases finish in.
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "frate/errors.hpp"
+#include "frate/sweep.hpp"
+
+namespace frate {
+
+std::string_view case_status_name(CaseStatus s) {
+  switch (s) {
+    case CaseStatus::ok: return "ok";
+    case CaseStatus::input_error: return "input_error";
+    case CaseStatus::blow_up: return "blow_up";
+    case CaseStatus::error: return "error";
+  }
+  return "error";
+}
+
+CaseResult run_one_case(const Case& c, const CaseRunner& runner) {
+  CaseResult r;
+  r.id = c.id;
+  try {
+    r.metrics = runner(c);
+  } catch (const InputError& e) {
+    r.status = CaseStatus::input_error;
+    r.message = e.what();
+  } catch (const NumericalError& e) {
+    r.status = CaseStatus::blow_up;
+    r.message = e.what();
+  } catch (const std::exception& e) {
+    r.status = CaseStatus::error;
+    r.message = e.what();
+  } catch (...) {
+    r.status = CaseStatus::error;
+    r.message = "unknown exception";
+  }
+  if (r.status != CaseStatus::ok) r.metrics.clear();
+  return r;
+}
+
+std::vector<CaseResult> run_cases(const std::vector<Case>& cases, const CaseRunner& runner, int jobs,
+                                  const ProgressTick& tick) {
+  const int n = static_cast<int>(cases.size());
+  std::vector<CaseResult> results(cases.size());
+  if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs = std::max(1, std::min(jobs, n));
+
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex m;
+  std::condition_variable cv;
+
+  auto work = [&] {
+    for (;;) {
+      const int i = next.fetch_add(1);
+      if (i >= n) break;
+      results[static_cast<std::size_t>(i)] = run_one_case(cases[static_cast<std::size_t>(i)], runner);
+      done.fetch_add(1);
+    }
+    std::lock_guard<std::mutex> lock(m);
+    cv.notify_all();
+  };
+
+  std::vector<std::thread> threads;
+  threads.reserve(static_cast<std::size_t>(jobs));
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(work);
+
+  // the calling thread reports progress until every case is done
+  {
+    std::unique_lock<std::mutex> lock(m);
+    while (done.load() < n) {
+      cv.wait_for(lock, std::chrono::milliseconds(200));
+      if (tick) {
+        lock.unlock();
+        tick(done.load());
+        lock.lock();
+      }
+    }
+  }
+  for (auto& t : threads) t.join();
+  if (tick) tick(n);
+  return results;
+}
+
+}  // namespace frate

@@ -1,0 +1,511 @@
+// The study file (TOML) and the designs that turn it into cases.
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "frate/errors.hpp"
+#include "frate/sweep.hpp"
+
+#if defined(FRATE_HAVE_TOML)
+#include <toml++/toml.h>
+#endif
+
+namespace frate {
+
+namespace {
+
+constexpr std::size_t k_max_cases = 10'000'000;
+
+std::string lower(std::string_view s) {
+  std::string r(s);
+  for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return r;
+}
+
+std::string trim(std::string_view s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return std::string(s.substr(b, e - b));
+}
+
+// a number in a range string; the whole field must be used
+double parse_number(std::string_view field, std::string_view whole) {
+  const std::string f = trim(field);
+  if (f.empty()) throw InputError({}, fmt::format("range \"{}\": empty field", whole));
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(f, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != f.size() || !std::isfinite(v))
+    throw InputError({}, fmt::format("range \"{}\": \"{}\" is not a number", whole, f));
+  return v;
+}
+
+// a track quantity or an upper-cased deck name
+std::string canonical_name(std::string_view key) {
+  const std::string low = lower(key);
+  if (low == k_track_speed || low == k_track_rail_length) return low;
+  std::string r;
+  for (char c : key)
+    if (!std::isspace(static_cast<unsigned char>(c))) r += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return r;
+}
+
+}  // namespace
+
+std::string_view design_name(Design d) {
+  switch (d) {
+    case Design::grid: return "grid";
+    case Design::zip: return "zip";
+    case Design::random: return "random";
+  }
+  return "grid";
+}
+
+std::string_view statistic_name(Statistic s) {
+  switch (s) {
+    case Statistic::min: return "min";
+    case Statistic::max: return "max";
+    case Statistic::peak_to_peak: return "p2p";
+    case Statistic::rms: return "rms";
+    case Statistic::peak: return "peak";
+  }
+  return "max";
+}
+
+std::string MetricSpec::name() const {
+  switch (kind) {
+    case Kind::separations: return "separations";
+    case Kind::min_wheel_load: return "min_wheel_load";
+    case Kind::channel: break;
+  }
+  return fmt::format("{}({})", statistic_name(stat), channel);
+}
+
+std::vector<double> parse_range(std::string_view text) {
+  std::vector<std::string_view> parts;
+  std::size_t from = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i == text.size() || text[i] == ':') {
+      parts.push_back(text.substr(from, i - from));
+      from = i + 1;
+    }
+  }
+  if (parts.size() != 3)
+    throw InputError({}, fmt::format("range \"{}\": expected \"start:stop:step\"", text));
+  const double start = parse_number(parts[0], text);
+  const double stop = parse_number(parts[1], text);
+  const double step = parse_number(parts[2], text);
+  if (step == 0.0) throw InputError({}, fmt::format("range \"{}\": the step is zero", text));
+  const double span = (stop - start) / step;
+  if (span < -1e-9)
+    throw InputError({}, fmt::format("range \"{}\": the step goes away from stop", text));
+  const double n_real = std::floor(std::max(0.0, span) + 1e-9) + 1.0;
+  if (n_real > static_cast<double>(k_max_cases))
+    throw InputError({}, fmt::format("range \"{}\": more than {} values", text, k_max_cases));
+  const auto n = static_cast<std::size_t>(n_real);
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = start + static_cast<double>(i) * step;
+  // the last value is stop itself when it lies on the grid
+  if (n > 1 && std::fabs(v[n - 1] - stop) <= 1e-9 * std::fabs(step)) v[n - 1] = stop;
+  return v;
+}
+
+// ---------------------------------------------------------------------------
+// generator
+
+std::uint64_t SplitMix64::next() {
+  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+double SplitMix64::uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+double SplitMix64::standard_normal() {
+  if (have_spare_) {
+    have_spare_ = false;
+    return spare_;
+  }
+  double u = 0.0, v = 0.0, s = 0.0;
+  do {
+    u = 2.0 * uniform01() - 1.0;
+    v = 2.0 * uniform01() - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double f = std::sqrt(-2.0 * std::log(s) / s);
+  spare_ = v * f;
+  have_spare_ = true;
+  return u * f;
+}
+
+// ---------------------------------------------------------------------------
+// designs
+
+std::vector<Case> expand_cases(const Study& study) {
+  std::vector<Case> cases;
+  const std::size_t nv = study.variables.size();
+  switch (study.design) {
+    case Design::grid: {
+      std::size_t n = 1;
+      for (const auto& v : study.variables) {
+        if (v.values.empty())
+          throw InputError({study.source, 0, 0, "variables", v.name}, "no values");
+        if (n > k_max_cases / v.values.size())
+          throw InputError({study.source, 0, 0, "variables", ""},
+                           fmt::format("the grid has more than {} cases", k_max_cases));
+        n *= v.values.size();
+      }
+      if (nv == 0) n = 1;  // no variable: the base deck once
+      cases.reserve(n);
+      std::vector<std::size_t> idx(nv, 0);
+      for (std::size_t c = 0; c < n; ++c) {
+        Case k;
+        k.id = static_cast<int>(c) + 1;
+        k.values.resize(nv);
+        for (std::size_t j = 0; j < nv; ++j) k.values[j] = study.variables[j].values[idx[j]];
+        cases.push_back(std::move(k));
+        // the last variable fastest
+        for (std::size_t j = nv; j-- > 0;) {
+          if (++idx[j] < study.variables[j].values.size()) break;
+          idx[j] = 0;
+        }
+      }
+      break;
+    }
+    case Design::zip: {
+      if (nv == 0) throw InputError({study.source, 0, 0, "variables", ""}, "a zip design needs variables");
+      const std::size_t n = study.variables.front().values.size();
+      for (const auto& v : study.variables)
+        if (v.values.size() != n)
+          throw InputError({study.source, 0, 0, "variables", v.name},
+                           fmt::format("zip lists must have one length: {} has {} values, {} has {}",
+                                       study.variables.front().name, n, v.name, v.values.size()));
+      if (n == 0) throw InputError({study.source, 0, 0, "variables", ""}, "the zip lists are empty");
+      for (std::size_t c = 0; c < n; ++c) {
+        Case k;
+        k.id = static_cast<int>(c) + 1;
+        for (const auto& v : study.variables) k.values.push_back(v.values[c]);
+        cases.push_back(std::move(k));
+      }
+      break;
+    }
+    case Design::random: {
+      if (study.samples <= 0)
+        throw InputError({study.source, 0, 0, "", "samples"}, "a random design needs samples > 0");
+      if (static_cast<std::size_t>(study.samples) > k_max_cases)
+        throw InputError({study.source, 0, 0, "", "samples"}, fmt::format("more than {} samples", k_max_cases));
+      for (const auto& v : study.variables)
+        if (!v.distribution)
+          throw InputError({study.source, 0, 0, "variables", v.name},
+                           "a random design needs { uniform = [low, high] } or { normal = [mean, sd] }");
+      // one stream per variable, so adding a variable leaves the others' draws alone
+      std::vector<SplitMix64> gens;
+      for (std::size_t j = 0; j < nv; ++j) {
+        SplitMix64 mix(study.seed ^ (0xD1B54A32D192ED03ULL * (j + 1)));
+        gens.emplace_back(mix.next());
+      }
+      cases.resize(static_cast<std::size_t>(study.samples));
+      for (std::size_t c = 0; c < cases.size(); ++c) {
+        cases[c].id = static_cast<int>(c) + 1;
+        cases[c].values.resize(nv);
+        for (std::size_t j = 0; j < nv; ++j) {
+          const Distribution& d = *study.variables[j].distribution;
+          cases[c].values[j] = d.kind == Distribution::Kind::uniform
+                                   ? d.a + (d.b - d.a) * gens[j].uniform01()
+                                   : d.a + d.b * gens[j].standard_normal();
+        }
+      }
+      break;
+    }
+  }
+  return cases;
+}
+
+// ---------------------------------------------------------------------------
+// the study file
+
+#if defined(FRATE_HAVE_TOML)
+
+namespace {
+
+struct Reader {
+  std::string file;
+
+  InputError error(const toml::source_region& at, const std::string& group, const std::string& var,
+                   const std::string& problem) const {
+    return InputError({file, static_cast<int>(at.begin.line), static_cast<int>(at.begin.column), group, var},
+                      problem);
+  }
+
+  double number(const toml::node& n, const std::string& group, const std::string& var) const {
+    if (auto v = n.value<double>()) return *v;  // integers convert
+    throw error(n.source(), group, var, "expected a number");
+  }
+
+  std::string string(const toml::node& n, const std::string& group, const std::string& var) const {
+    if (auto v = n.value<std::string>()) return *v;
+    throw error(n.source(), group, var, "expected a string");
+  }
+
+  // a list entry or a whole value: a number, a range string, or a list of those
+  void append_values(const toml::node& n, const std::string& var, std::vector<double>& out,
+                     bool allow_list) const {
+    if (n.is_number()) {
+      out.push_back(number(n, "variables", var));
+    } else if (n.is_string()) {
+      try {
+        const auto r = parse_range(*n.value<std::string>());
+        out.insert(out.end(), r.begin(), r.end());
+      } catch (const InputError& e) {
+        throw error(n.source(), "variables", var, e.problem());
+      }
+    } else if (allow_list && n.is_array()) {
+      for (const toml::node& e : *n.as_array()) append_values(e, var, out, false);
+    } else {
+      throw error(n.source(), "variables", var,
+                  "expected a number, a \"start:stop:step\" range, a list of those, or "
+                  "{ uniform = [low, high] } / { normal = [a, b] }");
+    }
+  }
+
+  Distribution distribution(const toml::table& t, const std::string& var) const {
+    if (t.size() != 1)
+      throw error(t.source(), "variables", var, "expected one of { uniform = [low, high] }, { normal = [mean, sd] }");
+    const auto first = t.cbegin();
+    const toml::key& key = (*first).first;
+    const toml::node& node = (*first).second;
+    Distribution d;
+    const std::string k(key.str());
+    if (k == "uniform") d.kind = Distribution::Kind::uniform;
+    else if (k == "normal") d.kind = Distribution::Kind::normal;
+    else throw error(key.source(), "variables", var, fmt::format("unknown distribution \"{}\" (uniform, normal)", k));
+    const toml::array* a = node.as_array();
+    if (!a || a->size() != 2)
+      throw error(node.source(), "variables", var, fmt::format("{} takes two numbers", k));
+    d.a = number(*a->get(0), "variables", var);
+    d.b = number(*a->get(1), "variables", var);
+    if (d.kind == Distribution::Kind::uniform && !(d.b > d.a))
+      throw error(node.source(), "variables", var, "uniform needs low < high");
+    if (d.kind == Distribution::Kind::normal && !(d.b >= 0.0))
+      throw error(node.source(), "variables", var, "normal needs a standard deviation >= 0");
+    return d;
+  }
+};
+
+// a table's entries in the order of the file (toml++ keeps them sorted)
+std::vector<std::pair<const toml::key*, const toml::node*>> in_file_order(const toml::table& t) {
+  std::vector<std::pair<const toml::key*, const toml::node*>> v;
+  for (const auto& [k, n] : t) v.emplace_back(&k, &n);
+  std::stable_sort(v.begin(), v.end(), [](const auto& x, const auto& y) {
+    const auto& a = x.first->source().begin;
+    const auto& b = y.first->source().begin;
+    return a.line != b.line ? a.line < b.line : a.column < b.column;
+  });
+  return v;
+}
+
+Statistic parse_statistic(const Reader& rd, const toml::node& n) {
+  const std::string s = lower(rd.string(n, "metric", "stat"));
+  if (s == "min") return Statistic::min;
+  if (s == "max") return Statistic::max;
+  if (s == "p2p" || s == "peak_to_peak" || s == "peak-to-peak") return Statistic::peak_to_peak;
+  if (s == "rms") return Statistic::rms;
+  if (s == "peak" || s == "max_abs") return Statistic::peak;
+  throw rd.error(n.source(), "metric", "stat", fmt::format("unknown statistic \"{}\" (min, max, p2p, rms, peak)", s));
+}
+
+}  // namespace
+
+Study parse_study(std::string_view text, const std::string& file_name) {
+  Reader rd{file_name};
+  toml::table root;
+  try {
+    root = toml::parse(text, file_name);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw InputError({file_name, static_cast<int>(b.line), static_cast<int>(b.column), "", ""},
+                     std::string(e.description()));
+  }
+
+  Study st;
+  st.source = file_name;
+  bool track_table = false;
+
+  for (const auto& [kp, np] : in_file_order(root)) {
+    const std::string key(kp->str());
+    const toml::node& n = *np;
+    const auto& at = kp->source();
+    if (key == "title") {
+      st.title = rd.string(n, "", key);
+    } else if (key == "compat") {
+      const std::string s = lower(n.is_number() ? fmt::format("{}", rd.number(n, "", key)) : rd.string(n, "", key));
+      if (s == "1981") st.fidelity = Fidelity::compat1981;
+      else if (s == "documented" || s == "default") st.fidelity = Fidelity::documented;
+      else throw rd.error(n.source(), "", key, fmt::format("\"{}\": expected \"1981\" or \"documented\"", s));
+    } else if (key == "design") {
+      const std::string s = lower(rd.string(n, "", key));
+      if (s == "grid") st.design = Design::grid;
+      else if (s == "zip") st.design = Design::zip;
+      else if (s == "random") st.design = Design::random;
+      else throw rd.error(n.source(), "", key, fmt::format("\"{}\": expected grid, zip or random", s));
+    } else if (key == "samples") {
+      const auto v = n.value<std::int64_t>();
+      if (!v || *v <= 0 || *v > static_cast<std::int64_t>(k_max_cases))
+        throw rd.error(n.source(), "", key, "expected a positive integer");
+      st.samples = static_cast<int>(*v);
+    } else if (key == "seed") {
+      const auto v = n.value<std::int64_t>();
+      if (!v || *v < 0) throw rd.error(n.source(), "", key, "expected a non-negative integer");
+      st.seed = static_cast<std::uint64_t>(*v);
+    } else if (key == "variables") {
+      const toml::table* t = n.as_table();
+      if (!t) throw rd.error(at, "", key, "expected a table: [variables]");
+      for (const auto& [vk, vn] : in_file_order(*t)) {
+        StudyVariable v;
+        v.name = canonical_name(vk->str());
+        for (const auto& other : st.variables)
+          if (other.name == v.name) throw rd.error(vk->source(), "variables", v.name, "given twice");
+        if (const toml::table* dt = vn->as_table()) v.distribution = rd.distribution(*dt, v.name);
+        else rd.append_values(*vn, v.name, v.values, true);
+        st.variables.push_back(std::move(v));
+      }
+    } else if (key == "set") {
+      const toml::table* t = n.as_table();
+      if (!t) throw rd.error(at, "", key, "expected a table: [set]");
+      for (const auto& [sk, sn] : in_file_order(*t)) {
+        StudySetting s;
+        s.name = canonical_name(sk->str());
+        if (auto b = sn->value_exact<bool>()) s.value = *b ? 1.0 : 0.0;
+        else s.value = rd.number(*sn, "set", s.name);
+        st.settings.push_back(std::move(s));
+      }
+    } else if (key == "track") {
+      const toml::table* t = n.as_table();
+      if (!t) throw rd.error(at, "", key, "expected a table: [track]");
+      JointedTrack tr;
+      tr.speed_mph = 0.0;
+      for (const auto& [tk, tn] : in_file_order(*t)) {
+        const std::string k(tk->str());
+        if (k == "speed_mph") tr.speed_mph = rd.number(*tn, "track", k);
+        else if (k == "rail_length_ft") tr.rail_length_ft = rd.number(*tn, "track", k);
+        else if (k == "joints") {
+          try {
+            tr.joints = parse_joints(rd.string(*tn, "track", k));
+          } catch (const InputError& e) {
+            throw rd.error(tn->source(), "track", k, e.problem());
+          }
+        } else {
+          throw rd.error(tk->source(), "track", k, "unknown key (speed_mph, rail_length_ft, joints)");
+        }
+      }
+      st.track = tr;
+      track_table = true;
+    } else if (key == "metric" || key == "metrics") {
+      const toml::array* a = n.as_array();
+      if (!a || !a->is_array_of_tables())
+        throw rd.error(at, "", key, "expected [[metric]] tables");
+      for (const toml::node& mn : *a) {
+        const toml::table& mt = *mn.as_table();
+        std::string kind = "channel";
+        if (const toml::node* kn = mt.get("kind")) kind = lower(rd.string(*kn, "metric", "kind"));
+        for (const auto& [mk, mv] : mt) {
+          const std::string k(mk.str());
+          if (k != "kind" && k != "channel" && k != "stat" && k != "stats")
+            throw rd.error(mk.source(), "metric", k, "unknown key (kind, channel, stat, stats)");
+          (void)mv;
+        }
+        if (kind == "separations" || kind == "min_wheel_load") {
+          MetricSpec m;
+          m.kind = kind == "separations" ? MetricSpec::Kind::separations : MetricSpec::Kind::min_wheel_load;
+          st.metrics.push_back(m);
+          continue;
+        }
+        if (kind != "channel")
+          throw rd.error(mt.source(), "metric", "kind",
+                         fmt::format("unknown kind \"{}\" (channel, separations, min_wheel_load)", kind));
+        const toml::node* cn = mt.get("channel");
+        if (!cn) throw rd.error(mt.source(), "metric", "channel", "a channel metric needs channel = \"G.C\" or a key");
+        const std::string channel = trim(rd.string(*cn, "metric", "channel"));
+        std::vector<Statistic> stats;
+        const toml::node* sn = mt.get("stats") ? mt.get("stats") : mt.get("stat");
+        if (!sn) throw rd.error(mt.source(), "metric", "stat", "give stat = \"max\" (min, max, p2p, rms, peak) or stats = [...]");
+        if (const toml::array* sa = sn->as_array()) {
+          for (const toml::node& s : *sa) stats.push_back(parse_statistic(rd, s));
+        } else {
+          stats.push_back(parse_statistic(rd, *sn));
+        }
+        for (Statistic s : stats) {
+          MetricSpec m;
+          m.kind = MetricSpec::Kind::channel;
+          m.channel = channel;
+          m.stat = s;
+          st.metrics.push_back(m);
+        }
+      }
+    } else {
+      throw rd.error(at, "", key,
+                     "unknown key (title, compat, design, samples, seed, [variables], [set], [track], [[metric]])");
+    }
+  }
+
+  // a varied track quantity implies the track; a track needs a speed
+  bool varies_speed = false;
+  for (const auto& v : st.variables) {
+    if (v.is_track() && !st.track) st.track = JointedTrack{};
+    if (v.name == k_track_speed) varies_speed = true;
+  }
+  if (st.track && !varies_speed && !(st.track->speed_mph > 0.0))
+    throw InputError({file_name, 0, 0, "track", "speed_mph"},
+                     "the track needs speed_mph, in [track] or in [variables]");
+  (void)track_table;
+
+  if (st.design == Design::random && st.samples <= 0)
+    throw InputError({file_name, 0, 0, "", "samples"}, "a random design needs samples = N");
+  for (const auto& v : st.variables) {
+    if (st.design == Design::random && !v.distribution)
+      throw InputError({file_name, 0, 0, "variables", v.name},
+                       "a random design needs { uniform = [low, high] } or { normal = [mean, sd] }");
+    if (st.design != Design::random && v.distribution)
+      throw InputError({file_name, 0, 0, "variables", v.name},
+                       fmt::format("a distribution needs design = \"random\" (the design is {})", design_name(st.design)));
+  }
+  for (const auto& s : st.settings)
+    for (const auto& v : st.variables)
+      if (s.name == v.name)
+        throw InputError({file_name, 0, 0, "set", s.name}, "both set and varied");
+  if (st.metrics.empty())
+    throw InputError({file_name, 0, 0, "metric", ""}, "the study records no metric: add [[metric]] tables");
+  return st;
+}
+
+#else
+
+Study parse_study(std::string_view, const std::string& file_name) {
+  throw Error(fmt::format("{}: frate was built without toml++ (libtomlplusplus-dev), so it cannot read studies",
+                          file_name));
+}
+
+#endif
+
+Study read_study(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw IoError(fmt::format("cannot read {}", path));
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parse_study(ss.str(), path);
+}
+
+}  // namespace frate
