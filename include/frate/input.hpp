@@ -6,6 +6,7 @@
 // (src/input/variables.hpp), which drives reading, validation, echo and docs.
 
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -122,15 +123,23 @@ struct Input {
   Modal modal;
   /// FORTRAN names (upper case, without index) the deck assigned, in deck order.
   std::vector<std::string> assigned;
+  /// Deck line of what the deck set: "K(4)" for each element assigned, "K" for
+  /// the line of the name's last assignment, "$VEHIC" for the group's opening
+  /// line. validate() names these lines; set_variable() sets an element's
+  /// entry to 0 (set, but not on a deck line).
+  std::map<std::string, int> lines;
 };
 
 /// The manual's defaults for a program, with arrays sized as in Section 3.4.
 Input make_defaults(Program program);
 
 /// Reads and validates a deck. Without `program`, it is inferred: a deck that
-/// assigns any FRATF1-only variable (NMAS 5 or 7, M(4..7), a trailer variable,
-/// COEF, NLOC, K/C beyond 12, IPLOT beyond 15) is FRATF1, otherwise FRATX1.
-/// Throws InputError naming file, line, group and variable.
+/// assigns any FRATF1-only variable (NMAS 5 or 7, M(4..7), INERT(6..13), a
+/// trailer variable VH..VL4R, XZKMOM..XRCMOM, COEF, NLOC, K/C beyond 12, IPLOT
+/// beyond 15) is FRATF1, otherwise FRATX1. Throws InputError naming file, line,
+/// group and variable: for text that is not a deck (namelist::parse), an unknown
+/// group or variable, groups missing or out of Table 3-1 order, a wrong type, an
+/// index out of range, too many values, and everything validate() rejects.
 Input parse_input(std::string_view text, const std::string& file_name,
                   std::optional<Program> program = std::nullopt);
 

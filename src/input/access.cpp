@@ -1,0 +1,129 @@
+// set_variable / get_variable: deck variables by FORTRAN name, e.g. "K(4)".
+
+#include <charconv>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "frate/errors.hpp"
+#include "frate/variables.hpp"
+#include "input/variables.hpp"
+
+namespace frate {
+
+namespace {
+
+using detail::VarType;
+using detail::VariableInfo;
+
+struct Element {
+  const VariableInfo* var = nullptr;
+  std::size_t index = 0;  // 0-based, column-major
+  std::string name;       // canonical, e.g. "COEF(3,2)"
+};
+
+std::string trim_upper(std::string_view s) {
+  std::string u;
+  for (char c : s) {
+    if (c == ' ' || c == '\t') continue;
+    u += (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
+  }
+  return u;
+}
+
+// "K(4)" -> the K entry and index 3; throws InputError
+Element resolve(const Input& in, std::string_view spec) {
+  const std::string s = trim_upper(spec);
+  const std::size_t paren = s.find('(');
+  const std::string base = s.substr(0, paren);
+  const SourceLocation at{in.source, 0, 0, {}, s};
+  const VariableInfo* v = detail::find_variable(base);
+  if (v == nullptr) {
+    const std::string near = detail::nearest_variable(base, {}, in.program);
+    throw InputError(at, near.empty() ? fmt::format("unknown variable {}", base)
+                                      : fmt::format("unknown variable {}; did you mean {}?", base, near));
+  }
+  const SourceLocation vat{in.source, 0, 0, std::string(v->group), s};
+  if (!v->in(in.program)) {
+    throw InputError(vat, fmt::format("{} exists only in FRATF1, not in {}", v->name, program_name(in.program)));
+  }
+  const detail::Extent e = v->extent(in.program);
+  // subscripts
+  std::vector<long long> subs;
+  if (paren != std::string::npos) {
+    if (s.back() != ')') throw InputError(vat, "malformed subscript: expected ')' at the end");
+    std::string_view inner(s.data() + paren + 1, s.size() - paren - 2);
+    while (true) {
+      const std::size_t comma = inner.find(',');
+      const std::string_view part = inner.substr(0, comma);
+      long long n = 0;
+      const auto r = std::from_chars(part.data(), part.data() + part.size(), n);
+      if (part.empty() || r.ec != std::errc{} || r.ptr != part.data() + part.size()) {
+        throw InputError(vat, fmt::format("malformed subscript '{}': expected an integer", part));
+      }
+      subs.push_back(n);
+      if (comma == std::string_view::npos) break;
+      inner = inner.substr(comma + 1);
+    }
+  }
+  if (v->rank == 0 && !subs.empty()) {
+    throw InputError(vat, fmt::format("{} is a scalar and takes no subscript", v->name));
+  }
+  if (v->rank > 0 && subs.size() != static_cast<std::size_t>(v->rank)) {
+    throw InputError(vat, fmt::format("{} is an array: give {} subscript{}, e.g. {}", v->name, v->rank,
+                                      v->rank == 1 ? "" : "s", v->rank == 1 ? fmt::format("{}(1)", v->name)
+                                                                             : fmt::format("{}(1,1)", v->name)));
+  }
+  const long long i = subs.empty() ? 1 : subs[0];
+  const long long j = subs.size() > 1 ? subs[1] : 1;
+  if (i < 1 || i > e.rows || j < 1 || j > e.cols) {
+    throw InputError(vat, v->rank == 2 ? fmt::format("index ({},{}) is out of range: {} is {}({},{}) in {}", i, j,
+                                                     v->name, v->name, e.rows, e.cols,
+                                                     program_name(in.program))
+                                       : fmt::format("index {} is out of range: {} has {} elements in {}, {}(1)..{}({})",
+                                                     i, v->name, e.rows, program_name(in.program), v->name,
+                                                     v->name, e.rows));
+  }
+  Element el;
+  el.var = v;
+  el.index = static_cast<std::size_t>((i - 1) + (j - 1) * e.rows);
+  el.name = detail::element_name(*v, in.program, el.index);
+  const detail::Slot slot = v->slot(const_cast<Input&>(in));
+  if (el.index >= slot.size) {
+    throw InputError(vat, fmt::format("{} is not sized for {} (build the Input with make_defaults)", v->name,
+                                      program_name(in.program)));
+  }
+  return el;
+}
+
+}  // namespace
+
+void set_variable(Input& input, std::string_view name, double value) {
+  const Element el = resolve(input, name);
+  const VariableInfo& v = *el.var;
+  const SourceLocation at{input.source, 0, 0, std::string(v.group), el.name};
+  if (!std::isfinite(value)) throw InputError(at, fmt::format("value {} is not a finite number", value));
+  const detail::Slot s = v.slot(input);
+  switch (v.type) {
+    case VarType::real:
+      s.reals[el.index] = value;
+      break;
+    case VarType::integer:
+      if (value != std::floor(value) || std::fabs(value) > 2147483647.0) {
+        throw InputError(at, fmt::format("wrong type: {} is an integer, got {}", v.name, value));
+      }
+      s.integers[el.index] = static_cast<int>(value);
+      break;
+    case VarType::logical:
+      s.logicals[el.index] = value != 0.0;
+      break;
+  }
+  // set, but no longer from a deck line
+  input.lines[el.name] = 0;
+}
+
+double get_variable(const Input& input, std::string_view name) {
+  const Element el = resolve(input, name);
+  return detail::element_value(*el.var, input, el.index);
+}
+
+}  // namespace frate
