@@ -107,9 +107,10 @@ if(FRATE_WITH_MPI)
   if(FRATE_BUILD_TESTS AND MPIEXEC_EXECUTABLE)
     # a real study under 2 ranks gives the same study.csv as one process
     add_test(NAME sweep_mpi_2_ranks
-      COMMAND ${CMAKE_COMMAND} -DFRATE=$<TARGET_FILE:frate> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
-        -DDECK=${CMAKE_SOURCE_DIR}/examples/fradx1.nml -DSTUDY=${CMAKE_SOURCE_DIR}/tests/sweep/mpi_study.toml
-        -DOUT=${CMAKE_BINARY_DIR}/sweep_mpi -P ${CMAKE_SOURCE_DIR}/tests/sweep/mpi_compare.cmake)
+      COMMAND sh ${CMAKE_SOURCE_DIR}/tests/sweep/mpi_compare.sh $<TARGET_FILE:frate> ${MPIEXEC_EXECUTABLE}
+        ${CMAKE_SOURCE_DIR}/examples/fradx1.nml ${CMAKE_SOURCE_DIR}/tests/sweep/mpi_study.toml
+        ${CMAKE_BINARY_DIR}/sweep_mpi)
+    set_tests_properties(sweep_mpi_2_ranks PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 endif()
 # ---- end of the MPI block ----------------------------------------------------

@@ -182,7 +182,7 @@ std::vector<std::string> write_metric_plots(const Study& study, const std::vecto
       curve.y.push_back(r.metrics[k]);
     }
     PlotSpec spec;
-    spec.title = fmt::format("{} against {}", info ? info->title : name, xname);
+    spec.title = fmt::format("{} vs {}", info ? info->title : name, xname == k_track_speed ? std::string("speed") : xname);
     spec.x_label = variable_label(xname);
     spec.y_label = info && info->unit != "-" && !info->unit.empty() ? fmt::format("{}, {}", name, info->unit) : name;
     spec.curves.push_back(std::move(curve));
