@@ -77,6 +77,17 @@ State static_equilibrium(const Model& m);
 /// excitation, lb or in.lb (mode rows scaled by the car weight's lever of 1 in).
 double static_residual(const Model& m, const State& s);
 
+/// Mechanical energy of a state, in.lb: kinetic (including ½η̇²), elastic (springs at
+/// the committed slip memory, and ½ω²η²) and gravity (Σ m·g·z). Conserved by the
+/// documented model when every damper is zero and the snubbers do not slip.
+struct Energy {
+  double kinetic = 0.0;
+  double elastic = 0.0;
+  double gravity = 0.0;
+  double total() const { return kinetic + elastic + gravity; }
+};
+Energy energy(const Model& m, const State& s, double t = 0.0);
+
 /// The initial deflections as Figure 4.6 prints them: Z(1), Z(2), Z(3), THETA, ZLAD(i).
 std::vector<InitialDeflection> initial_deflections(const Model& m, const State& s);
 

@@ -19,6 +19,8 @@ struct LinearSpringDamper {
   double k = 0.0;  // lb/in or in.lb/rad
   double c = 0.0;  // lb.s/in or in.lb.s/rad
   double force(double d, double dd) const { return k * d + c * dd; }
+  /// Stored energy ½·k·d², in.lb.
+  double energy(double d) const { return 0.5 * k * d * d; }
 };
 
 /// Compression-only spring/damper: wheel/rail vertical springs 1, 3, 7, 9 (Section 4.1).
@@ -32,6 +34,8 @@ struct CompressionOnly {
     if (d <= 0.0) return 0.0;
     return std::max(0.0, k * d + c * dd);
   }
+  /// Stored energy ½·k·d² for d > 0, else 0, in.lb.
+  double energy(double d) const { return d > 0.0 ? 0.5 * k * d * d : 0.0; }
 };
 
 /// Bilinear wheel/rail lateral spring, springs 2 and 8 (Sections 3.3.3, 4.1).
@@ -53,6 +57,13 @@ struct BilinearLateral {
       f = k * gage * s + kfc * (d - gage * s);
     }
     return f + c * dd;
+  }
+  /// Stored energy: ½k·d² inside the gage, then ½k·gage² + k·gage·(|d|-gage) + ½kfc·(|d|-gage)².
+  double energy(double d) const {
+    const double a = std::abs(d);
+    if (a <= gage) return 0.5 * k * d * d;
+    const double e = a - gage;
+    return 0.5 * k * gage * gage + k * gage * e + 0.5 * kfc * e * e;
   }
 };
 
@@ -97,6 +108,12 @@ struct FrictionSnubber {
     o.disr_next = o.slipping ? d - capped / ks : disr;
     return o;
   }
+  /// Energy stored in the local-structure spring at committed memory disr: ½·ks·(d - disr)²
+  /// while it sticks (|ks·(d - disr)| <= mfs), in.lb.
+  double energy(double d, double disr) const {
+    const double e = d - disr;
+    return 0.5 * ks * e * e;
+  }
 };
 
 /// Vertical truck suspension, springs 4 and 10 (Section 3.3.2 paths A-B-C-D, Fig. 3.7):
@@ -114,6 +131,10 @@ struct VerticalSuspension {
     if (d <= 0.0 || f < 0.0) f = 0.0;
     o.force = f;
     return o;
+  }
+  /// Stored energy of the springs while in contact (d > 0): ½k·d² + snubber energy, in.lb.
+  double energy(double d, double disr) const {
+    return d > 0.0 ? 0.5 * k * d * d + snubber.energy(d, disr) : 0.0;
   }
 };
 
@@ -167,6 +188,17 @@ struct TruckRoll {
     }
     o.force = f;
     return o;
+  }
+  /// Stored energy below centre plate lift: ½kcp·d² inside the gap, then
+  /// ½kcp·gap² + kcp·gap·e + ½k·e² + snubber energy (e = |d| - gap), in.lb.
+  double energy(double d, RollMemory mem) const {
+    const double a = std::abs(d);
+    if (a <= gap) return 0.5 * kcp * d * d;
+    const double e = a - gap;
+    const int side = d > 0.0 ? 1 : -1;
+    const double disr = mem.side == side ? mem.disr : 0.0;
+    return 0.5 * kcp * gap * gap + kcp * gap * e + 0.5 * k * e * e +
+           snubber.energy(d - gap * sign_of(d), disr);
   }
 };
 

@@ -62,59 +62,68 @@ inline void truck_generalized(const TruckParams& p, const double* f, double& gen
   gen_phi = p.half_wheel_span * (f[2] - f[0]) + p.haxl_half * f[1] + p.f5_roll_lever * f[4] - f[5];
 }
 
-/// Springs 1-6 and the truck's generalized forces.
-///   d1 = ZI1 - (Z1 - (R1/2)φ1)                 F1 compression-only
-///   d3 = ZI3 - (Z1 + (R1/2)φ1)                 F3 compression-only
-///   β = (ZI3 - ZI1)/R1, XI = ZI2 - (HAXL/2)β, d2 = XI - (X1 + (HAXL/2)φ1)   F2 bilinear
-///   d4 = Z1 - z_cp                             F4 vertical suspension (on carbody, up)
-///   d5 = (X1 - (HTRK/2)φ1) - x_cp              F5 = K5·d5 + C5·ḋ5 (on carbody)
-///   d6 = φ1 - φ_cp                             F6 tri-linear roll (on carbody)
-/// Truck: gen_x = F2 - F5, gen_z = F1 + F3 - F4,
-///        gen_phi = (R1/2)(F3 - F1) + (HAXL/2)·F2 + lever5·F5 - F6.
-inline TruckForces truck_forces(const TruckParams& p, const TruckKinematics& k,
-                                const TruckMemory& mem) {
-  TruckForces out;
+/// Deflections and rates of springs 1-6 (index 0..5):
+///   d1 = ZI1 - (Z1 - (R1/2)φ1)                 wheel left, compression
+///   d3 = ZI3 - (Z1 + (R1/2)φ1)                 wheel right, compression
+///   β = (ZI3 - ZI1)/R1, XI = ZI2 - (HAXL/2)β, d2 = XI - (X1 + (HAXL/2)φ1)
+///   d4 = Z1 - z_cp                             vertical suspension, compression
+///   d5 = (X1 - (HTRK/2)φ1) - x_cp              lateral suspension
+///   d6 = φ1 - φ_cp                             roll
+/// The wheel/rail rates include the rail input rate only with wheel_damper_sees_rail_rate.
+struct TruckDeflections {
+  double d[6] = {0, 0, 0, 0, 0, 0};
+  double dd[6] = {0, 0, 0, 0, 0, 0};
+};
+
+inline TruckDeflections truck_deflections(const TruckParams& p, const TruckKinematics& k) {
+  TruckDeflections o;
   const double a = p.half_wheel_span;
   const double rail = p.wheel_damper_sees_rail_rate ? 1.0 : 0.0;
-  // wheels
-  const double d1 = k.zi_left - (k.z - a * k.phi);
-  const double dd1 = rail * k.zid_left - (k.zd - a * k.phid);
-  const double d3 = k.zi_right - (k.z + a * k.phi);
-  const double dd3 = rail * k.zid_right - (k.zd + a * k.phid);
-  const double f1 = p.wheel_left.force(d1, dd1);
-  const double f3 = p.wheel_right.force(d3, dd3);
-  // wheel/rail lateral
+  o.d[0] = k.zi_left - (k.z - a * k.phi);
+  o.dd[0] = rail * k.zid_left - (k.zd - a * k.phid);
+  o.d[2] = k.zi_right - (k.z + a * k.phi);
+  o.dd[2] = rail * k.zid_right - (k.zd + a * k.phid);
   const double two_a = 2.0 * a;
   const double beta = two_a > 0.0 ? (k.zi_right - k.zi_left) / two_a : 0.0;
   const double betad = two_a > 0.0 ? (k.zid_right - k.zid_left) / two_a : 0.0;
   const double xi = k.zi_lat - p.haxl_half * beta;
   const double xid = k.zid_lat - p.haxl_half * betad;
-  const double d2 = xi - (k.x + p.haxl_half * k.phi);
-  const double dd2 = rail * xid - (k.xd + p.haxl_half * k.phid);
-  const double f2 = p.lateral.force(d2, dd2);
-  // vertical suspension
-  const double d4 = k.z - k.z_cp;
-  const double dd4 = k.zd - k.zd_cp;
-  const FrictionSnubber::Out v = p.vertical.evaluate(d4, dd4, mem.disr4);
-  const double f4 = v.force;
-  // lateral suspension
-  const double d5 = (k.x - p.htrk_half * k.phi) - k.x_cp;
-  const double dd5 = (k.xd - p.htrk_half * k.phid) - k.xd_cp;
-  const double f5 = p.lateral_suspension.force(d5, dd5);
-  // roll
-  const TruckRoll::Out r = p.roll.evaluate(k.phi - k.phi_cp, k.phid - k.phid_cp, mem.roll);
-  const double f6 = r.force;
+  o.d[1] = xi - (k.x + p.haxl_half * k.phi);
+  o.dd[1] = rail * xid - (k.xd + p.haxl_half * k.phid);
+  o.d[3] = k.z - k.z_cp;
+  o.dd[3] = k.zd - k.zd_cp;
+  o.d[4] = (k.x - p.htrk_half * k.phi) - k.x_cp;
+  o.dd[4] = (k.xd - p.htrk_half * k.phid) - k.xd_cp;
+  o.d[5] = k.phi - k.phi_cp;
+  o.dd[5] = k.phid - k.phid_cp;
+  return o;
+}
 
-  out.f[0] = f1;
-  out.f[1] = f2;
-  out.f[2] = f3;
-  out.f[3] = f4;
-  out.f[4] = f5;
-  out.f[5] = f6;
+/// Springs 1-6 (see truck_deflections) and the truck's generalized forces.
+inline TruckForces truck_forces(const TruckParams& p, const TruckKinematics& k,
+                                const TruckMemory& mem) {
+  TruckForces out;
+  const TruckDeflections t = truck_deflections(p, k);
+  const FrictionSnubber::Out v = p.vertical.evaluate(t.d[3], t.dd[3], mem.disr4);
+  const TruckRoll::Out r = p.roll.evaluate(t.d[5], t.dd[5], mem.roll);
+  out.f[0] = p.wheel_left.force(t.d[0], t.dd[0]);
+  out.f[1] = p.lateral.force(t.d[1], t.dd[1]);
+  out.f[2] = p.wheel_right.force(t.d[2], t.dd[2]);
+  out.f[3] = v.force;
+  out.f[4] = p.lateral_suspension.force(t.d[4], t.dd[4]);
+  out.f[5] = r.force;
   truck_generalized(p, out.f, out.gen_x, out.gen_z, out.gen_phi);
   out.next.disr4 = v.disr_next;
   out.next.roll = r.next;
   return out;
+}
+
+/// Elastic energy stored in springs 1-6 at the committed slip memory, in.lb.
+inline double truck_energy(const TruckParams& p, const TruckKinematics& k, const TruckMemory& mem) {
+  const TruckDeflections t = truck_deflections(p, k);
+  return p.wheel_left.energy(t.d[0]) + p.lateral.energy(t.d[1]) + p.wheel_right.energy(t.d[2]) +
+         p.vertical.energy(t.d[3], mem.disr4) + p.lateral_suspension.energy(t.d[4]) +
+         p.roll.energy(t.d[5], mem.roll);
 }
 
 }  // namespace frate::elements

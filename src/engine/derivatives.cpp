@@ -9,6 +9,78 @@
 
 namespace frate {
 
+namespace {
+
+/// What every spring sees: the two trucks' attachment motions and each lading's
+/// relative deflection (carbody point - lading), z/x/φ and rates.
+struct Kinematics {
+  elements::TruckKinematics truck[2];
+  double lad_d[4][3] = {};
+  double lad_dd[4][3] = {};
+};
+
+/// Carbody points (reconstruction FRATX1.md §5, §6):
+///   centre plate   z = Z3 ± (L/2)θ + COEF(7|8)·η*
+///   spring-5 point x = X3 + (H/2 + HTRK/2)φ3 ± (L/2)α + (COEF(13|14) + (HTRK/2)COEF(1|2))·η*
+///   section roll   φ = φ3 + COEF(1|2)·η*
+///   lading i       z = Z3 + RLAD·φ3 + DLAD·θ + COEF(8+i)·η*
+///                  x = X3 - HL·φ3 + DLAD·α + COEF(14+i)·η*,  φ = φ3 + COEF(2+i)·η*
+/// η* = η, or the lagged modal state when the compat switch asks (ek, ekd).
+void kinematics(const Model& m, const double* y, const double* zi, const double* zid, double ek,
+                double ekd, Kinematics& out) {
+  const ModelCore& c = *m.core;
+  const DofIndex& d = m.dof;
+  auto vel = [y](int k) { return y[2 * k]; };
+  auto dis = [y](int k) { return y[2 * k + 1]; };
+  const double x3 = dis(d.x_c), z3 = dis(d.z_c), p3 = dis(d.phi_c), th = dis(d.theta), al = dis(d.alpha);
+  const double x3d = vel(d.x_c), z3d = vel(d.z_c), p3d = vel(d.phi_c), thd = vel(d.theta), ald = vel(d.alpha);
+  const int tx[2] = {d.x_b, d.x_a}, tz[2] = {d.z_b, d.z_a}, tp[2] = {d.phi_b, d.phi_a};
+  for (int b = 0; b < 2; ++b) {
+    const double s = b == 0 ? 1.0 : -1.0;  // B truck at y = +L/2
+    elements::TruckKinematics& k = out.truck[b];
+    k.x = dis(tx[b]);
+    k.z = dis(tz[b]);
+    k.phi = dis(tp[b]);
+    k.xd = vel(tx[b]);
+    k.zd = vel(tz[b]);
+    k.phid = vel(tp[b]);
+    k.zi_left = zi[3 * b];
+    k.zi_lat = zi[3 * b + 1];
+    k.zi_right = zi[3 * b + 2];
+    k.zid_left = zid[3 * b];
+    k.zid_lat = zid[3 * b + 1];
+    k.zid_right = zid[3 * b + 2];
+    k.z_cp = z3 + s * c.half_l * th + c.c_z[b] * ek;
+    k.zd_cp = z3d + s * c.half_l * thd + c.c_z[b] * ekd;
+    k.x_cp = x3 + c.cp_lever * p3 + s * c.half_l * al + c.c_x_kin[b] * ek;
+    k.xd_cp = x3d + c.cp_lever * p3d + s * c.half_l * ald + c.c_x_kin[b] * ekd;
+    k.phi_cp = p3 + c.c_phi[b] * ek;
+    k.phid_cp = p3d + c.c_phi[b] * ekd;
+  }
+  for (int i = 0; i < c.n_lading; ++i) {
+    const LadingCore& l = c.lading[i];
+    const int iz = m.lading_z(i), ix = m.lading_x(i), ip = m.lading_phi(i);
+    double zcd = z3d + l.rlad * p3d + l.dlad * thd;
+    double xcd = x3d - l.hl * p3d + l.dlad * ald;
+    if (c.slot_slip) {
+      zcd += (l.c_z - l.c_x) * ekd;  // the 1981 slot slip: X modal rate in the Z damper
+    } else {
+      zcd += l.c_z * ekd;
+      xcd += l.c_x * ekd;
+    }
+    out.lad_d[i][0] = z3 + l.rlad * p3 + l.dlad * th + l.c_z * ek - dis(iz);
+    out.lad_d[i][1] = x3 - l.hl * p3 + l.dlad * al + l.c_x * ek - dis(ix);
+    out.lad_d[i][2] = p3 + l.c_phi * ek - dis(ip);
+    out.lad_dd[i][0] = zcd - vel(iz);
+    out.lad_dd[i][1] = xcd - vel(ix);
+    out.lad_dd[i][2] = p3d + l.c_phi * ekd - vel(ip);
+  }
+}
+
+elements::TruckMemory truck_memory(const SlipMemory& s) { return {s.disr4, {s.disr6, s.side6}}; }
+
+}  // namespace
+
 Workspace::Workspace(const Model& m) : force(m.n_force, 0.0) {}
 
 void derivatives_from_forces(const Model& m, const double* y, const double* f,
@@ -31,7 +103,7 @@ void derivatives_from_forces(const Model& m, const double* y, const double* f,
     dydt[2 * tp[b]] = gp / p.roll_inertia;
   }
 
-  // carbody: F4, F5, F6 of each truck act on it at the centre plate (y = ±L/2)
+  // carbody: F4, F5, F6 of each truck act on it at the centre plates (y = ±L/2)
   const double f4 = f[3], f5 = f[4], f6 = f[5], f10 = f[9], f11 = f[10], f12 = f[11];
   double fx = f5 + f11, fz = f4 + f10;
   double mphi = f6 + f12 + c.cp_lever * (f5 + f11);
@@ -40,9 +112,10 @@ void derivatives_from_forces(const Model& m, const double* y, const double* f,
   double q = c.c_z[0] * f4 + c.c_z[1] * f10 + c.c_x_force[0] * f5 + c.c_x_force[1] * f11 +
              c.c_phi[0] * f6 + c.c_phi[1] * f12;
   double q_lad = 0.0;
+  // ladings: the forces on the lading, and their reactions on the carbody
   for (int i = 0; i < c.n_lading; ++i) {
     const LadingCore& l = c.lading[i];
-    const double* fl = f + m.lading_force(i);  // forces on the lading: z, x, phi
+    const double* fl = f + m.lading_force(i);  // z, x, phi
     fx -= fl[1];
     fz -= fl[0];
     mphi += l.hl * fl[1] - l.rlad * fl[0] - fl[2];
@@ -72,8 +145,6 @@ void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t
                  const double* y, double* dydt, Workspace& ws) {
   const ModelCore& c = *m.core;
   const DofIndex& d = m.dof;
-  auto vel = [y](int k) { return y[2 * k]; };
-  auto dis = [y](int k) { return y[2 * k + 1]; };
 
   // rail inputs and creep forces: a function of t only
   if (ws.statics) {
@@ -87,7 +158,7 @@ void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t
   }
 
   // the modal state the springs see (lagged by one evaluation when the switch asks)
-  const double eta = dis(d.eta), etad = vel(d.eta);
+  const double eta = y[2 * d.eta + 1], etad = y[2 * d.eta];
   double ek = eta, ekd = etad;
   if (c.modal_lag && !ws.statics) {
     ek = ws.eta_lag[0];
@@ -97,41 +168,20 @@ void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t
   }
   if (!c.has_mode) ek = ekd = 0.0;
 
-  // carbody
-  const double x3 = dis(d.x_c), z3 = dis(d.z_c), p3 = dis(d.phi_c), th = dis(d.theta), al = dis(d.alpha);
-  const double x3d = vel(d.x_c), z3d = vel(d.z_c), p3d = vel(d.phi_c), thd = vel(d.theta), ald = vel(d.alpha);
+  Kinematics k;
+  kinematics(m, y, ws.zi.data(), ws.zid.data(), ek, ekd, k);
 
   // trucks: springs 1-6 and 7-12
-  const int tx[2] = {d.x_b, d.x_a}, tz[2] = {d.z_b, d.z_a}, tp[2] = {d.phi_b, d.phi_a};
   for (int b = 0; b < 2; ++b) {
-    const double s = b == 0 ? 1.0 : -1.0;  // B truck at y = +L/2
-    elements::TruckKinematics k;
-    k.x = dis(tx[b]);
-    k.z = dis(tz[b]);
-    k.phi = dis(tp[b]);
-    k.xd = vel(tx[b]);
-    k.zd = vel(tz[b]);
-    k.phid = vel(tp[b]);
-    k.zi_left = ws.zi[3 * b];
-    k.zi_lat = ws.zi[3 * b + 1];
-    k.zi_right = ws.zi[3 * b + 2];
-    k.zid_left = ws.zid[3 * b];
-    k.zid_lat = ws.zid[3 * b + 1];
-    k.zid_right = ws.zid[3 * b + 2];
-    k.z_cp = z3 + s * c.half_l * th + c.c_z[b] * ek;
-    k.zd_cp = z3d + s * c.half_l * thd + c.c_z[b] * ekd;
-    k.x_cp = x3 + c.cp_lever * p3 + s * c.half_l * al + c.c_x_kin[b] * ek;
-    k.xd_cp = x3d + c.cp_lever * p3d + s * c.half_l * ald + c.c_x_kin[b] * ekd;
-    k.phi_cp = p3 + c.c_phi[b] * ek;
-    k.phid_cp = p3d + c.c_phi[b] * ekd;
-    elements::TruckMemory mem{slip[b].disr4, {slip[b].disr6, slip[b].side6}};
-    if (ws.statics) {  // sliders unloaded: zero-force deflection follows the state
-      mem.disr4 = k.z - k.z_cp;
-      const double d6 = k.phi - k.phi_cp;
+    elements::TruckMemory mem = truck_memory(slip[b]);
+    if (ws.statics) {  // sliders unloaded: the zero-force deflection follows the state
+      const elements::TruckKinematics& tk = k.truck[b];
+      mem.disr4 = tk.z - tk.z_cp;
+      const double d6 = tk.phi - tk.phi_cp;
       const double gap = c.truck[b].roll.gap;
       if (std::abs(d6) > gap) mem.roll = {d6 - gap * elements::sign_of(d6), d6 > 0 ? 1 : -1};
     }
-    const elements::TruckForces tf = elements::truck_forces(c.truck[b], k, mem);
+    const elements::TruckForces tf = elements::truck_forces(c.truck[b], k.truck[b], mem);
     for (int j = 0; j < 6; ++j) ws.force[6 * b + j] = tf.f[j];
     ws.slip_next[b] = {tf.next.disr4, tf.next.roll.disr, tf.next.roll.side};
   }
@@ -139,26 +189,36 @@ void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t
   // ladings: springs at the lading c.g., forces on the lading
   for (int i = 0; i < c.n_lading; ++i) {
     const LadingCore& l = c.lading[i];
-    const int iz = m.lading_z(i), ix = m.lading_x(i), ip = m.lading_phi(i);
-    const double zc = z3 + l.rlad * p3 + l.dlad * th + l.c_z * ek;
-    const double xc = x3 - l.hl * p3 + l.dlad * al + l.c_x * ek;
-    const double pc = p3 + l.c_phi * ek;
-    double zcd = z3d + l.rlad * p3d + l.dlad * thd;
-    double xcd = x3d - l.hl * p3d + l.dlad * ald;
-    if (c.slot_slip) {
-      zcd += (l.c_z - l.c_x) * ekd;  // the 1981 slot slip: X modal rate in the Z damper
-    } else {
-      zcd += l.c_z * ekd;
-      xcd += l.c_x * ekd;
-    }
-    const double pcd = p3d + l.c_phi * ekd;
     double* fl = ws.force.data() + m.lading_force(i);
-    fl[0] = l.z.force(zc - dis(iz), zcd - vel(iz));
-    fl[1] = l.x.force(xc - dis(ix), xcd - vel(ix));
-    fl[2] = l.phi.force(pc - dis(ip), pcd - vel(ip));
+    fl[0] = l.z.force(k.lad_d[i][0], k.lad_dd[i][0]);
+    fl[1] = l.x.force(k.lad_d[i][1], k.lad_dd[i][1]);
+    fl[2] = l.phi.force(k.lad_d[i][2], k.lad_dd[i][2]);
   }
 
   derivatives_from_forces(m, y, ws.force.data(), ws.hunt.data(), dydt);
+}
+
+Energy energy(const Model& m, const State& s, double t) {
+  const ModelCore& c = *m.core;
+  const DofIndex& d = m.dof;
+  const double* y = s.y.data();
+  Energy e;
+  for (int k = 0; k < m.n_dof; ++k) e.kinetic += 0.5 * m.mass[k] * y[2 * k] * y[2 * k];
+  const int tz[2] = {d.z_b, d.z_a};
+  for (int b = 0; b < 2; ++b) e.gravity += c.truck[b].mass * c.g * y[2 * tz[b] + 1];
+  e.gravity += c.m3 * c.g * y[2 * d.z_c + 1];
+  for (int i = 0; i < c.n_lading; ++i) e.gravity += c.lading[i].m * c.g * y[2 * m.lading_z(i) + 1];
+  if (c.has_mode) e.elastic += 0.5 * c.omega2 * y[2 * d.eta + 1] * y[2 * d.eta + 1];
+  std::array<double, 6> zi{}, zid{}, hunt{};
+  c.exc.evaluate(t, zi.data(), zid.data(), hunt.data());
+  Kinematics k;
+  kinematics(m, y, zi.data(), zid.data(), y[2 * d.eta + 1], y[2 * d.eta], k);
+  for (int b = 0; b < 2; ++b) e.elastic += elements::truck_energy(c.truck[b], k.truck[b], truck_memory(s.slip[b]));
+  for (int i = 0; i < c.n_lading; ++i) {
+    const LadingCore& l = c.lading[i];
+    e.elastic += l.z.energy(k.lad_d[i][0]) + l.x.energy(k.lad_d[i][1]) + l.phi.energy(k.lad_d[i][2]);
+  }
+  return e;
 }
 
 }  // namespace frate

@@ -1,0 +1,185 @@
+// Physics of the documented model: static equilibrium, energy conservation without
+// dampers, dissipation with them, wheel lift, blow-up.
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/rk4.hpp"
+#include "frate/listing.hpp"
+#include "frate/run.hpp"
+#include "model/fixtures.hpp"
+
+namespace frate {
+namespace {
+
+const CompatProfile documented = compat_profile(Fidelity::documented, Program::FRATX1);
+
+double car_weight(const Input& in, double g) {
+  double w = in.vehic.m[2] * g;
+  for (double m : in.vehic.mlad) w += m * g;
+  return w;
+}
+
+TEST(EngineStatics, NewtonResidualBelowOneBillionthOfTheCarWeight) {
+  const Input in = testing::fratx1_example();
+  const Model m = build_model(in, documented);
+  const State s = static_equilibrium(m);
+  EXPECT_LT(static_residual(m, s), 1e-9 * car_weight(in, m.g));
+  // and the closed form is not an equilibrium of the documented model (lading in η0)
+  Model mc = build_model(in, compat_profile(Fidelity::compat1981, Program::FRATX1));
+  const State c = static_equilibrium(mc);
+  EXPECT_GT(static_residual(m, c), 1e-6 * car_weight(in, m.g));
+}
+
+TEST(EngineStatics, AsymmetricLadingPitchesTheCar) {
+  Input in = testing::fratx1_example();
+  in.vehic.mlad = {19.43, 19.43, 0.0, 0.0};  // only the two B-end ladings
+  const Model m = build_model(in, documented);
+  const State s = static_equilibrium(m);
+  EXPECT_LT(static_residual(m, s), 1e-9 * car_weight(in, m.g));
+  EXPECT_LT(s.y[Model::disp(m.dof.theta)], 0.0);  // B end (y > 0) goes down
+  EXPECT_LT(s.y[Model::disp(m.dof.z_b)], s.y[Model::disp(m.dof.z_a)]);
+}
+
+/// The example with every damper off and the snubbers inactive, no excitation.
+Input conservative_deck() {
+  Input in = testing::fratx1_example();
+  in.excit.recsin = false;
+  std::fill(in.vehic.c.begin(), in.vehic.c.end(), 0.0);
+  in.vehic.ccp6 = in.vehic.ccp12 = 0.0;
+  in.vehic.clsb = in.vehic.clsa = 0.0;
+  in.vehic.klsb = in.vehic.klsa = 0.0;
+  in.vehic.chsb = in.vehic.chsa = 0.0;
+  in.vehic.clad.fill(0.0);
+  in.modal.zeta[0] = 0.0;
+  return in;
+}
+
+/// Largest |E(t) - E(0)| over a run from a kicked static state.
+double energy_drift(const Input& in, double h, double t_end, double* e_kick = nullptr) {
+  Input deck = in;
+  deck.contrl.deltat = h;
+  const Model m = build_model(deck, documented);
+  State s = static_equilibrium(m);
+  const double e_static = energy(m, s).total();
+  s.y[Model::vel(m.dof.z_c)] = 0.5;
+  s.y[Model::vel(m.dof.phi_c)] = 0.004;
+  s.y[Model::vel(m.dof.x_c)] = 0.3;
+  s.y[Model::vel(m.dof.eta)] = 0.1;
+  s.y[Model::vel(m.lading_x(0))] = 0.2;
+  const double e0 = energy(m, s).total();
+  if (e_kick) *e_kick = e0 - e_static;
+  Workspace ws(m);
+  Rk4 rk(m.n_state());
+  auto sys = [&](double t, const double* y, double* d) { derivatives(m, s.slip, t, y, d, ws); };
+  double drift = 0.0;
+  const long n = std::lround(t_end / h);
+  for (long i = 0; i < n; ++i) {
+    rk.step(sys, i * h, s.y.data(), h);
+    drift = std::max(drift, std::abs(energy(m, s).total() - e0));
+  }
+  return drift;
+}
+
+TEST(EngineEnergy, ConservedWithoutDampersToRk4Accuracy) {
+  const Input in = conservative_deck();
+  double kick = 0.0;
+  const double d1 = energy_drift(in, 0.002, 1.0, &kick);
+  const double d2 = energy_drift(in, 0.001, 1.0);
+  EXPECT_GT(kick, 1.0);
+  EXPECT_LT(d1, 1e-3 * kick);
+  EXPECT_LT(d2, d1 / 8.0);  // the drift is RK4 truncation: it falls with the step
+}
+
+TEST(EngineEnergy, DampersOnlyDissipate) {
+  Input in = testing::fratx1_example();
+  in.excit.recsin = false;
+  in.contrl.deltat = 0.001;
+  const Model m = build_model(in, documented);
+  State s = static_equilibrium(m);
+  s.y[Model::vel(m.dof.z_c)] = 2.0;  // enough to slip the friction snubbers
+  s.y[Model::vel(m.dof.phi_c)] = 0.01;
+  s.y[Model::vel(m.dof.x_b)] = 1.0;
+  Workspace ws(m);
+  Rk4 rk(m.n_state());
+  std::vector<double> k1(m.n_state());
+  auto sys = [&](double t, const double* y, double* d) { derivatives(m, s.slip, t, y, d, ws); };
+  double e_prev = energy(m, s).total();
+  const double e_start = e_prev;
+  double worst_rise = 0.0;
+  for (long i = 0; i < 1000; ++i) {
+    rk.step(sys, i * 0.001, s.y.data(), 0.001);
+    derivatives(m, s.slip, (i + 1) * 0.001, s.y.data(), k1.data(), ws);
+    s.slip = ws.slip_next;
+    const double e = energy(m, s).total();
+    worst_rise = std::max(worst_rise, e - e_prev);
+    e_prev = e;
+  }
+  EXPECT_LT(worst_rise, 1e-6 * (e_start - e_prev));
+  EXPECT_LT(e_prev, e_start);
+}
+
+TEST(EngineSeparation, LargeRollInputLiftsAWheelAndIsListed) {
+  Input in = testing::fratx1_example();
+  in.excit.recsin = false;
+  in.excit.sinein = true;
+  in.excit.fq = 1.2;  // near the car's roll resonance
+  in.excit.din = 1.5;
+  in.excit.phas = {0.0, 0.0, 180.0, 0.0, 0.0, 180.0};
+  in.contrl.stoptm = 6.0;
+  in.contrl.debug = false;
+  const Model m = build_model(in, documented);
+  const Results r = run(m, default_run_options(in));
+  ASSERT_FALSE(r.failure.has_value());
+  ASSERT_FALSE(r.separations.empty());
+  const int first = r.separations.front().spring;
+  EXPECT_TRUE(first == 1 || first == 3 || first == 7 || first == 9 || first == 4 || first == 10);
+  const std::string listing = run_listing(m, r);
+  EXPECT_NE(listing.find("SEPARATIONS"), std::string::npos);
+  EXPECT_LE(r.separations.size(), 100u);
+}
+
+TEST(EngineSeparation, TheExampleHasNone) {
+  Input in = testing::fratx1_example();
+  in.contrl.stoptm = 2.0;
+  const Results r = run(in, documented, default_run_options(in));
+  EXPECT_TRUE(r.separations.empty());
+}
+
+TEST(EngineBlowup, UnstableStepStopsWithTimeAndDofAndKeepsTheHistory) {
+  Input in = testing::fratx1_example();
+  in.contrl.deltat = 0.05;  // far beyond RK4's stability limit for the wheel modes
+  in.contrl.stoptm = 20.0;
+  RunOptions o = default_run_options(in);
+  o.print_every_steps = 1;
+  o.store_from_s = 0.0;
+  const Results r = run(in, documented, o);
+  ASSERT_TRUE(r.failure.has_value());
+  EXPECT_GT(r.failure->t, 0.0);
+  EXPECT_LT(r.failure->t, 20.0);
+  EXPECT_FALSE(r.failure->dof.empty());
+  EXPECT_FALSE(r.history.empty());
+  EXPECT_LT(r.history.back().t, r.failure->t);
+  for (double v : r.history.back().y) EXPECT_TRUE(std::isfinite(v));
+}
+
+TEST(EngineRun, StoresThePrintScheduleAndTheDebugWindow) {
+  Input in = testing::fratx1_example();
+  in.contrl.stoptm = 1.0;
+  in.contrl.startm = 0.5;
+  const Results r = run(in, documented, default_run_options(in));
+  EXPECT_EQ(r.steps, 200);
+  // every IPRINT = 2 steps from 0.5 to 1.0 s: 51 frames; DEBUG 0..0.01: 3 frames
+  ASSERT_EQ(r.history.size(), 51u);
+  EXPECT_NEAR(r.history.front().t, 0.5, 1e-12);
+  EXPECT_NEAR(r.history.back().t, 1.0, 1e-12);
+  EXPECT_NEAR(r.history[1].t - r.history[0].t, 0.01, 1e-12);
+  ASSERT_EQ(r.debug.size(), 3u);
+  EXPECT_EQ(r.debug[0].t, 0.0);
+}
+
+}  // namespace
+}  // namespace frate
