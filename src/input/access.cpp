@@ -36,6 +36,7 @@ Element resolve(const Input& in, std::string_view spec) {
   const std::size_t paren = s.find('(');
   const std::string base = s.substr(0, paren);
   const SourceLocation at{in.source, 0, 0, {}, s};
+  if (base.empty()) throw InputError(at, "no variable name (write e.g. FFSB, K(4) or COEF(3,2))");
   const VariableInfo* v = detail::find_variable(base);
   if (v == nullptr) {
     const std::string near = detail::nearest_variable(base, {}, in.program);

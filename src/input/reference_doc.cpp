@@ -66,16 +66,16 @@ std::string namelist_reference_markdown() {
   for (std::string_view group : detail::group_order) {
     md += fmt::format("## {}\n\n", group);
     md += "| Name | Type | FRATX1 | FRATF1 | Units | Default FRATX1 | Default FRATF1 | Bounds | "
-          "Description |\n";
-    md += "|---|---|---|---|---|---|---|---|---|\n";
+          "Description | Input member |\n";
+    md += "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const VariableInfo& v : detail::variable_table()) {
       if (v.group != group) continue;
       const std::string bounds = detail::bound_text(v.bound, v.type);
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", v.name, type_letter(v.type),
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | `{}` |\n", v.name, type_letter(v.type),
                         size_text(v, Program::FRATX1), size_text(v, Program::FRATF1), cell(v.units),
                         cell(detail::default_text(v, Program::FRATX1)),
                         cell(detail::default_text(v, Program::FRATF1)), bounds.empty() ? "" : cell(bounds),
-                        cell(v.description));
+                        cell(v.description), v.member);
     }
     md += "\n";
   }

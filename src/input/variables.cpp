@@ -208,6 +208,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 std::string nearest_variable(std::string_view name, std::string_view group, Program program) {
   // rank: distance first, then same group, then same program, then table order
+  if (name.empty()) return {};
   const VariableInfo* best = nullptr;
   std::size_t best_key = static_cast<std::size_t>(-1);
   for (const auto& v : table()) {
