@@ -133,15 +133,22 @@ struct Input {
 /// The manual's defaults for a program, with arrays sized as in Section 3.4.
 Input make_defaults(Program program);
 
-/// Reads and validates a deck. Without `program`, it is inferred: a deck that
-/// assigns any FRATF1-only variable (NMAS 5 or 7, M(4..7), INERT(6..13), a
-/// trailer variable VH..VL4R, XZKMOM..XRCMOM, COEF, NLOC, K/C beyond 12, IPLOT
-/// beyond 15) is FRATF1, otherwise FRATX1. Throws InputError naming file, line,
-/// group and variable: for text that is not a deck (namelist::parse), an unknown
-/// group or variable, groups missing or out of Table 3-1 order, a wrong type, an
-/// index out of range, too many values, and everything validate() rejects.
+/// Reads and validates a deck. Without `program`, it is inferred: a deck is
+/// FRATF1 when it assigns a FRATF1-only variable (VH..VL4R, XZKMOM..XRCMOM,
+/// NLOC, COEF), or when it sets NMAS to 5 or 7 and also assigns an array
+/// element FRATX1 lacks (M(4..7), INERT(6..13), K/C(13..28), IPLOT(16..20));
+/// otherwise it is FRATX1, so that a single slip (a fourth mass, K(13), NMAS=5)
+/// is reported as a FRATX1 error rather than changing the program. Throws
+/// InputError naming file, line, group and variable: for text that is not a
+/// deck (namelist::parse), an unknown group or variable, groups missing or out
+/// of Table 3-1 order, a wrong type, an index out of range, too many values,
+/// and everything validate() rejects.
 Input parse_input(std::string_view text, const std::string& file_name,
                   std::optional<Program> program = std::nullopt);
+
+/// The program parse_input() infers for a deck (the rule above), from its
+/// syntax alone. Throws InputError when the text is not a namelist deck.
+Program infer_program(std::string_view text, const std::string& file_name);
 
 /// Reads the file, then parse_input(). Throws IoError when it cannot be read.
 Input read_input(const std::string& path, std::optional<Program> program = std::nullopt);

@@ -58,6 +58,12 @@ std::string extent_text(const VariableInfo& v, Program p) {
   return fmt::format("{}({})", v.name, e.rows);
 }
 
+// " (FRATF1 has 7)" when the other program's array is larger
+std::string larger_in_f1(const VariableInfo& v, Program p) {
+  if (p != Program::FRATX1 || v.fratf1.size() <= v.fratx1.size()) return {};
+  return fmt::format(" (FRATF1 has {})", v.fratf1.size());
+}
+
 // 0-based first element of an assignment, from its 1-based subscripts
 std::int64_t first_element(const namelist::Group& g, const namelist::Assignment& a,
                            const VariableInfo& v, Program p, const std::string& file) {
@@ -75,8 +81,9 @@ std::int64_t first_element(const namelist::Group& g, const namelist::Assignment&
   const std::int64_t j = v.rank == 2 ? a.subscripts[1] : 1;
   if (i < 1 || i > e.rows || j < 1 || j > e.cols) {
     if (v.rank == 1) {
-      throw InputError(at, fmt::format("index {} is out of range: {} has {} elements in {}, {}(1)..{}({})",
-                                       i, v.name, e.rows, program_name(p), v.name, v.name, e.rows));
+      throw InputError(at, fmt::format("index {} is out of range: {} has {} elements in {}{}, {}(1)..{}({})",
+                                       i, v.name, e.rows, program_name(p), larger_in_f1(v, p), v.name, v.name,
+                                       e.rows));
     }
     throw InputError(at, fmt::format("index ({},{}) is out of range: {} is {} in {}", i, j, v.name,
                                      extent_text(v, p), program_name(p)));
@@ -84,32 +91,29 @@ std::int64_t first_element(const namelist::Group& g, const namelist::Assignment&
   return (i - 1) + (j - 1) * e.rows;
 }
 
-// FRATF1 when the deck uses anything FRATX1 does not have (see input.hpp)
-Program infer_program(const namelist::Deck& deck) {
+// FRATF1 when the deck uses a FRATF1-only name, or sets NMAS to 5 or 7 and
+// also reaches beyond a FRATX1 array (see input.hpp). A lone slip, such as a
+// fourth mass, stays a FRATX1 deck and gets its own error.
+Program infer_from(const namelist::Deck& deck) {
+  bool trailers = false, beyond_x1 = false;
   for (const auto& g : deck.groups) {
     for (const auto& a : g.assignments) {
       const VariableInfo* v = detail::find_variable(a.name);
-      if (v == nullptr) continue;
+      if (v == nullptr || v->group != g.name) continue;
       if (!v->fratx1.present()) return Program::FRATF1;
       if (v->name == "NMAS") {
         for (const auto& x : a.values) {
-          if (x.kind == Value::Kind::integer && (x.integer == 5 || x.integer == 7)) {
-            return Program::FRATF1;
-          }
+          trailers = trailers || (x.kind == Value::Kind::integer && (x.integer == 5 || x.integer == 7));
         }
       }
-      if (v->rank != 1) continue;
-      // the last element the assignment reaches
-      std::int64_t last = a.subscripts.empty() ? 0 : a.subscripts[0] - 1;
-      for (const auto& x : a.values) last += x.repeat;
-      if (!a.subscripts.empty() && a.subscripts.size() == 1 && a.subscripts[0] > v->fratx1.rows &&
-          a.subscripts[0] <= v->fratf1.rows) {
-        return Program::FRATF1;
-      }
-      if (last > v->fratx1.rows && v->fratf1.rows > v->fratx1.rows) return Program::FRATF1;
+      if (v->rank != 1 || v->fratf1.rows <= v->fratx1.rows) continue;
+      // the last element the assignment reaches (1-based)
+      std::int64_t last = a.subscripts.size() == 1 ? a.subscripts[0] - 1 : 0;
+      for (const auto& x : a.values) last += std::min<std::int64_t>(x.repeat, 1'000'000);
+      beyond_x1 = beyond_x1 || last > v->fratx1.rows;
     }
   }
-  return Program::FRATX1;
+  return trailers && beyond_x1 ? Program::FRATF1 : Program::FRATX1;
 }
 
 // group names, presence and order (Table 3-1)
@@ -188,8 +192,8 @@ void apply(Input& in, const namelist::Group& g, const namelist::Assignment& a, c
   for (const Value& x : a.values) {
     if (idx + x.repeat > capacity) {
       throw InputError({file, x.line, x.column, g.name, written},
-                       fmt::format("too many values: {} has {} element{} in {}, and the values run past {}",
-                                   v->name, capacity, capacity == 1 ? "" : "s", program_name(p),
+                       fmt::format("too many values: {} has {} element{} in {}{}, and the values run past {}",
+                                   v->name, capacity, capacity == 1 ? "" : "s", program_name(p), larger_in_f1(*v, p),
                                    detail::element_name(*v, p, static_cast<std::size_t>(capacity - 1))));
     }
     if (x.kind == Value::Kind::null) {
@@ -236,7 +240,7 @@ Input parse_input(std::string_view text, const std::string& file_name, std::opti
   namelist::check_text(text, file_name);
   const namelist::Deck deck = namelist::parse(text, file_name);
   check_groups(deck, file_name);
-  const Program p = program ? *program : infer_program(deck);
+  const Program p = program ? *program : infer_from(deck);
   Input in = make_defaults(p);
   in.source = file_name;
   for (const auto& g : deck.groups) {
@@ -245,6 +249,11 @@ Input parse_input(std::string_view text, const std::string& file_name, std::opti
   }
   validate(in);
   return in;
+}
+
+Program infer_program(std::string_view text, const std::string& file_name) {
+  namelist::check_text(text, file_name);
+  return infer_from(namelist::parse(text, file_name));
 }
 
 Input read_input(const std::string& path, std::optional<Program> program) {

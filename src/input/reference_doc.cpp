@@ -59,9 +59,11 @@ std::string namelist_reference_markdown() {
         "Size is per program (FRATX1 / FRATF1); – means the program has no such variable. "
         "Defaults are the manual's (Tables 3-2..3-5, ERRATA.md section 6 for H). "
         "Bounds are checked for every element; validate() adds the model checks listed below.\n\n";
-  md += "Program inference: without `--program`, a deck that assigns anything only FRATF1 has "
-        "(NMAS 5 or 7, M(4..7), INERT(6..13), VH..VL4R, XZKMOM..XRCMOM, NLOC, COEF, K/C beyond 12, "
-        "IPLOT beyond 15) is read as FRATF1, otherwise as FRATX1.\n\n";
+  md += "Program inference: without `--program`, a deck is read as FRATF1 when it assigns a "
+        "FRATF1-only variable (VH..VL4R, XZKMOM..XRCMOM, NLOC, COEF), or when it sets NMAS to 5 or 7 "
+        "and also assigns an array element FRATX1 lacks (M(4..7), INERT(6..13), K/C(13..28), "
+        "IPLOT(16..20)). Otherwise it is read as FRATX1, and a single slip (a fourth mass, K(13), "
+        "NMAS = 5) is reported as a FRATX1 error.\n\n";
 
   for (std::string_view group : detail::group_order) {
     md += fmt::format("## {}\n\n", group);

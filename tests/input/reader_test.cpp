@@ -114,20 +114,16 @@ TEST(InputRead, ProgramInference) {
   EXPECT_EQ(parse_input(test::example("fradx1.nml"), "x").program, X1);
   EXPECT_EQ(parse_input(test::example("fradf1.nml"), "f").program, F1);
   // a FRATF1-only name, an element beyond FRATX1's arrays, NMAS = 5 or 7
-  const auto inferred = [](const std::string& deck) {
-    try {
-      return parse_input(deck, "t.nml").program;
-    } catch (const InputError& e) {
-      // validation may fail; the message names the program that was inferred
-      return std::string(e.what()).find("FRATF1") != std::string::npos ? F1 : X1;
-    }
-  };
+  const auto inferred = [](const std::string& deck) { return infer_program(deck, "t.nml"); };
   EXPECT_EQ(inferred(x1_deck({{10, "R=58.,79.,58.,79., VH=50.,"}})), F1);
-  EXPECT_EQ(inferred(x1_deck({{10, "R=58.,79.,58.,79., K(13)=1.,"}})), F1);
-  EXPECT_EQ(inferred(x1_deck({{2, "DELTAT=.005, STOPTM=3.0, IPLOT(16)=1,"}})), F1);
-  EXPECT_EQ(inferred(x1_deck({{10, "R=58.,79.,58.,79., NMAS=7,"}})), F1);
-  EXPECT_EQ(inferred(x1_deck({{10, "R=58.,79.,58.,79., M=7*1.,"}})), F1);
   EXPECT_EQ(inferred(x1_deck({{15, "NMODES=0, NLOC=46,"}})), F1);
+  EXPECT_EQ(inferred(x1_deck({{10, "R=58.,79.,58.,79., NMAS=7, M=7*1.,"}})), F1);
+  EXPECT_EQ(inferred(x1_deck({{10, "R=58.,79.,58.,79., NMAS=5, K(13)=1.,"}})), F1);
+  // one slip alone stays FRATX1, and is reported as a FRATX1 error
+  EXPECT_EQ(inferred(x1_deck({{10, "R=58.,79.,58.,79., K(13)=1.,"}})), X1);
+  EXPECT_EQ(inferred(x1_deck({{2, "DELTAT=.005, STOPTM=3.0, IPLOT(16)=1,"}})), X1);
+  EXPECT_EQ(inferred(x1_deck({{10, "R=58.,79.,58.,79., NMAS=7,"}})), X1);
+  EXPECT_EQ(inferred(x1_deck({{10, "R=58.,79.,58.,79., M=7*1.,"}})), X1);
   EXPECT_EQ(inferred(x1_deck()), X1);
   // an explicit program wins
   EXPECT_EQ(parse_input(x1_deck(), "t.nml", F1).program, F1);
@@ -210,14 +206,14 @@ TEST(InputErrors, IntegerOutOfRange) {
 
 TEST(InputErrors, TooManyValues) {
   EXPECT_INPUT_ERROR(x1_deck({{8, "M=22.28,22.28,297.41,1.,"}}), X1,
-                     "t.nml:8:22: group VEHIC, variable M: too many values: M has 3 elements in FRATX1, and the "
-                     "values run past M(3)");
+                     "t.nml:8:22: group VEHIC, variable M: too many values: M has 3 elements in FRATX1 (FRATF1 has 7), "
+                     "and the values run past M(3)");
   EXPECT_INPUT_ERROR(x1_deck({{12, ".91E5,.10E5,.91E5,.48E5,.138E5,2*.75E8,"}}), X1,
-                     "t.nml:12:32: group VEHIC, variable K: too many values: K has 12 elements in FRATX1, and the "
-                     "values run past K(12)");
+                     "t.nml:12:32: group VEHIC, variable K: too many values: K has 12 elements in FRATX1 (FRATF1 has 28), "
+                     "and the values run past K(12)");
   EXPECT_INPUT_ERROR(x1_deck({{10, "R=58.,79.,58.,79., K(12)=1.,2.,"}}), X1,
-                     "t.nml:10:29: group VEHIC, variable K(12): too many values: K has 12 elements in FRATX1, and "
-                     "the values run past K(12)");
+                     "t.nml:10:29: group VEHIC, variable K(12): too many values: K has 12 elements in FRATX1 (FRATF1 has "
+                     "28), and the values run past K(12)");
   EXPECT_INPUT_ERROR(x1_deck({{5, "FQ=1.0, FQDOT=1.,2.,"}}), X1,
                      "t.nml:5:18: group EXCIT, variable FQDOT: too many values: FQDOT has 1 element in FRATX1, and "
                      "the values run past FQDOT");
@@ -226,10 +222,10 @@ TEST(InputErrors, TooManyValues) {
 TEST(InputErrors, IndexOutOfRange) {
   EXPECT_INPUT_ERROR(x1_deck({{10, "R=58.,79.,58.,79., K(13)=1.,"}}), X1,
                      "t.nml:10:20: group VEHIC, variable K(13): index 13 is out of range: K has 12 elements in "
-                     "FRATX1, K(1)..K(12)");
+                     "FRATX1 (FRATF1 has 28), K(1)..K(12)");
   EXPECT_INPUT_ERROR(x1_deck({{10, "R=58.,79.,58.,79., K(0)=1.,"}}), X1,
                      "t.nml:10:20: group VEHIC, variable K(0): index 0 is out of range: K has 12 elements in "
-                     "FRATX1, K(1)..K(12)");
+                     "FRATX1 (FRATF1 has 28), K(1)..K(12)");
   EXPECT_INPUT_ERROR(x1_deck({{15, "NMODES=0, COEF(47,1)=1.,"}}), F1,
                      "t.nml:15:11: group MODAL, variable COEF(47,1): index (47,1) is out of range: COEF is COEF(46,4) "
                      "in FRATF1");
