@@ -1,0 +1,112 @@
+// Sweep throughput: cases per second of the FRATX1 example (a rock-and-roll
+// speed grid, 19 s of simulated time per case) on 1 and 2 workers, the
+// speed-up, and the per-case overhead of a sweep beyond a plain run.
+//
+//   frate_bench --benchmark_filter=Sweep
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "frate/compat.hpp"
+#include "frate/input.hpp"
+#include "frate/model.hpp"
+#include "frate/run.hpp"
+#include "frate/sweep.hpp"
+
+namespace {
+
+const std::string k_deck = std::string(FRATE_SOURCE_DIR) + "/examples/fradx1.nml";
+
+// 16 speeds, peak roll and minimum wheel load, as in examples/rock_and_roll.toml
+frate::Study bench_study() {
+  return frate::parse_study(R"t(
+[set]
+DEBUG = false
+[track]
+joints = "staggered"
+[variables]
+speed_mph = "12:19.5:0.5"
+[[metric]]
+channel = "3.4"
+stat = "peak"
+[[metric]]
+kind = "min_wheel_load"
+)t", "bench.toml");
+}
+
+frate::Input bench_deck() {
+  frate::Input in = frate::read_input(k_deck);
+  in.contrl.debug = false;
+  return in;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// one plain run of the example deck (at 16 mph): the baseline
+void BM_SweepBaselineSingleRun(benchmark::State& state) {
+  const frate::Study study = bench_study();
+  const frate::Input in = frate::case_input(bench_deck(), study, {1, {16.0}});
+  const frate::CompatProfile profile = frate::compat_profile(frate::Fidelity::documented, in.program);
+  for (auto _ : state) {
+    const frate::Model m = frate::build_model(in, profile);
+    frate::Results r = frate::run(m, frate::default_run_options(in));
+    benchmark::DoNotOptimize(r.history.data());
+  }
+  state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SweepBaselineSingleRun)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// the whole grid through the pool
+void BM_Sweep(benchmark::State& state) {
+  const int jobs = static_cast<int>(state.range(0));
+  const frate::Study study = bench_study();
+  const auto cases = frate::expand_cases(study);
+  const frate::CaseRunner runner = frate::make_case_runner(bench_deck(), study);
+  for (auto _ : state) {
+    auto r = frate::run_cases(cases, runner, jobs);
+    benchmark::DoNotOptimize(r.data());
+  }
+  state.counters["cases_per_s"] = benchmark::Counter(static_cast<double>(state.iterations() * cases.size()),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Sweep)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// the figures side by side: the same cases as plain runs, on 1 worker and on 2
+void BM_SweepSpeedupAndOverhead(benchmark::State& state) {
+  const frate::Study study = bench_study();
+  const frate::Input base = bench_deck();
+  const auto cases = frate::expand_cases(study);
+  const frate::CaseRunner runner = frate::make_case_runner(base, study);
+  const frate::CompatProfile profile = frate::compat_profile(frate::Fidelity::documented, base.program);
+  std::vector<frate::Input> inputs;
+  for (const auto& c : cases) inputs.push_back(frate::case_input(base, study, c));
+  double plain = 0.0, one = 0.0, two = 0.0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    for (const auto& in : inputs) {
+      frate::Results r = frate::run(frate::build_model(in, profile), frate::default_run_options(in));
+      benchmark::DoNotOptimize(r.history.data());
+    }
+    plain += seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(frate::run_cases(cases, runner, 1).data());
+    one += seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(frate::run_cases(cases, runner, 2).data());
+    two += seconds_since(t0);
+  }
+  const double n = static_cast<double>(state.iterations() * cases.size());
+  state.counters["cases_per_s_1"] = n / one;
+  state.counters["cases_per_s_2"] = n / two;
+  state.counters["speedup_2"] = one / two;
+  state.counters["plain_run_ms"] = 1e3 * plain / n;
+  state.counters["overhead_us_per_case"] = 1e6 * (one - plain) / n;
+}
+BENCHMARK(BM_SweepSpeedupAndOverhead)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+}  // namespace
