@@ -1,3 +1,188 @@
-// placeholder until the model API lands (see /tmp/frate_main.cpp)
+// The frate command. Only this layer turns frate::Error into messages and exit
+// codes: 0 success, 2 input error, 3 numerical failure, 1 anything else.
+
 #include <cstdio>
-int main() { std::puts("frate " FRATE_VERSION); return 0; }
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "frate/compat.hpp"
+#include "frate/errors.hpp"
+#include "frate/input.hpp"
+#include "frate/listing.hpp"
+#include "frate/model.hpp"
+#include "frate/output.hpp"
+#include "frate/pictures.hpp"
+#include "frate/run.hpp"
+#include "sweep_command.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+enum Exit { ok = 0, other = 1, input_error = 2, numerical = 3 };
+
+struct Common {
+  std::string deck;
+  std::string program;  // empty: inferred
+  std::string compat;   // empty or "1981"
+};
+
+std::optional<frate::Program> parse_program(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  return s == "FRATF1" ? frate::Program::FRATF1 : frate::Program::FRATX1;
+}
+
+frate::Fidelity parse_fidelity(const std::string& s) {
+  return s == "1981" ? frate::Fidelity::compat1981 : frate::Fidelity::documented;
+}
+
+std::string mode_line(frate::Fidelity f) {
+  return f == frate::Fidelity::compat1981
+             ? "FIDELITY: COMPAT 1981 (REPRODUCES THE 1981 PRINTOUT, QUIRKS INCLUDED)"
+             : "FIDELITY: DOCUMENTED MODEL (FRATE " FRATE_VERSION ")";
+}
+
+void add_common(CLI::App* cmd, Common& c) {
+  cmd->add_option("deck", c.deck, "namelist deck (CDC $GROUP ... $ or Fortran 90 &GROUP ... /)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--program", c.program,
+                  "FRATX1 (boxcar) or FRATF1 (trailer on flatcar); default: inferred from the deck")
+      ->check(CLI::IsMember({"FRATX1", "FRATF1"}, CLI::ignore_case))
+      ->transform([](std::string s) {
+        for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+        return s;
+      });
+  cmd->add_option("--compat", c.compat,
+                  "1981: reproduce the 1981 printout, quirks included (default: the documented model)")
+      ->check(CLI::IsMember({"1981"}));
+}
+
+std::ofstream open_out(const fs::path& p) {
+  std::ofstream f(p);
+  if (!f) throw frate::IoError(fmt::format("cannot write {}", p.string()));
+  return f;
+}
+
+int cmd_check(const Common& c) {
+  const frate::Fidelity fid = parse_fidelity(c.compat);
+  const frate::Input input = frate::read_input(c.deck, parse_program(c.program));
+  std::cout << frate::input_listing(input, mode_line(fid));
+  return ok;
+}
+
+int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
+  const frate::Fidelity fid = parse_fidelity(c.compat);
+  const frate::Input input = frate::read_input(c.deck, parse_program(c.program));
+  const frate::CompatProfile profile = frate::compat_profile(fid, input.program);
+  const std::string head = frate::input_listing(input, mode_line(fid));
+
+  // the listing file gets the input echo before the run starts, so that a run
+  // that fails keeps what was already written
+  std::ofstream listing_file;
+  if (!out_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    if (ec) throw frate::IoError(fmt::format("cannot create {}: {}", out_dir, ec.message()));
+    listing_file = open_out(fs::path(out_dir) / "listing.txt");
+    listing_file << head << std::flush;
+  } else if (!quiet) {
+    std::cout << head << std::flush;
+  }
+
+  const frate::Model model = frate::build_model(input, profile);
+  frate::RunOptions options = frate::default_run_options(input);
+  options.print_every_steps = frate::print_interval_steps(input);
+  const frate::Results results = frate::run(model, options);
+
+  const auto channels = frate::selected_channels(input);
+  const frate::TimeHistory th = frate::tabulate(model, results, channels);
+  std::string body = frate::run_listing(model, results);
+  if (!results.failure) body += frate::printer_plots(input, th);
+
+  if (!out_dir.empty()) {
+    listing_file << body << std::flush;
+    {
+      auto csv = open_out(fs::path(out_dir) / "timehistory.csv");
+      frate::write_csv(th, csv);
+    }
+    {
+      auto js = open_out(fs::path(out_dir) / "summary.json");
+      js << frate::summary_json(input, profile, results, th).dump(2) << '\n';
+    }
+    std::vector<std::string> pics;
+    if (frate::have_pictures() && !th.t.empty())
+      pics = frate::write_group_pictures(input, th, (fs::path(out_dir) / "plots").string());
+    if (!quiet) {
+      std::cout << fmt::format("wrote {}/listing.txt, timehistory.csv ({} rows, {} channels), summary.json",
+                               out_dir, th.t.size(), th.series.size());
+      if (!pics.empty()) std::cout << fmt::format(", plots/ ({} PNG + SVG)", pics.size());
+      std::cout << '\n';
+    }
+  } else if (!quiet) {
+    std::cout << body;
+  }
+
+  if (results.failure) {
+    std::cerr << fmt::format("frate: run stopped at t = {:.4f} s: {} in {}\n", results.failure->t,
+                             results.failure->message, results.failure->dof);
+    return numerical;
+  }
+  return ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"frate: freight car response analysis (FRATX1 boxcar, FRATF1 trailer on flatcar)"};
+  app.set_version_flag("--version", std::string("frate ") + FRATE_VERSION);
+  app.require_subcommand(1);
+
+  Common check_opts;
+  auto* check = app.add_subcommand("check", "validate a deck and print its input listing");
+  add_common(check, check_opts);
+
+  Common run_opts;
+  std::string out_dir;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "run a deck: listing, DEBUG blocks, time histories");
+  add_common(run, run_opts);
+  run->add_option("--out", out_dir,
+                  "write listing.txt, timehistory.csv, summary.json and plots/ into this folder");
+  run->add_flag("--quiet", quiet, "print nothing on standard output");
+
+  int sweep_exit = ok;
+  add_sweep_command(app, sweep_exit);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? ok : input_error;
+  }
+
+  try {
+    if (*check) return cmd_check(check_opts);
+    if (*run) return cmd_run(run_opts, out_dir, quiet);
+    return sweep_exit;
+  } catch (const frate::InputError& e) {
+    std::cerr << "frate: " << e.what() << '\n';
+    return input_error;
+  } catch (const frate::NumericalError& e) {
+    std::cerr << "frate: " << e.what() << '\n';
+    return numerical;
+  } catch (const frate::Error& e) {
+    std::cerr << "frate: " << e.what() << '\n';
+    return other;
+  } catch (const std::exception& e) {
+    std::cerr << "frate: internal error: " << e.what() << '\n';
+    return other;
+  }
+  return other;
+}

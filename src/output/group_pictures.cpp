@@ -39,7 +39,7 @@ std::vector<std::string> write_group_pictures(const Input& input, const TimeHist
     std::string units;
     for (; i < th.series.size() && th.series[i].channel->group == group; ++i) {
       const ChannelSeries& s = th.series[i];
-      spec.curves.push_back({fmt::format("{} ({})", s.channel->title, s.channel->unit), th.t, s.values});
+      spec.curves.push_back({std::string(s.channel->title), th.t, s.values});
       const std::string u(s.channel->unit);
       if (units.find(u) == std::string::npos) units += (units.empty() ? "" : ", ") + u;
     }

@@ -70,13 +70,13 @@ void render(const PlotSpec& spec, const char* device, const std::string& file) {
   pls.col0(15);  // black axes on the white page
   pls.scol0(15, 0, 0, 0);
   pls.adv(0);
-  pls.vpor(0.09, 0.97, 0.10, 0.82);
+  pls.vpor(0.09, 0.97, 0.10, 0.76);
   pls.wind(xmin, xmax, ymin, ymax);
   pls.col0(15);
   pls.box("bcnstg", 0.0, 0, "bcnstvg", 0.0, 0);
   pls.lab(spec.x_label.c_str(), spec.y_label.c_str(), "");
   pls.schr(0.0, 1.2);
-  pls.mtex("t", 5.0, 0.5, 0.5, spec.title.c_str());
+  pls.mtex("t", 6.2, 0.5, 0.5, spec.title.c_str());
   pls.schr(0.0, 1.0);
 
   // four distinguishable colours, as the four plot symbols of the listing
@@ -94,7 +94,7 @@ void render(const PlotSpec& spec, const char* device, const std::string& file) {
     else if (n == 1) pls.poin(1, c.x.data(), c.y.data(), 17);
     pls.width(1.0);
     // legend line above the frame, one row per curve
-    const double row = 3.6 - 1.1 * static_cast<double>(i);
+    const double row = 4.6 - 1.15 * static_cast<double>(i);
     pls.mtex("t", row, 0.0, 0.0, fmt::format("  {} = {}", i + 1, c.label).c_str());
   }
   pls.col0(15);
