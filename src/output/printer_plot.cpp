@@ -26,13 +26,15 @@ namespace {
 // the scale across the page: five tick labels over the plot width
 std::string scale_labels(double lo, double hi, int width, int margin) {
   std::string line(static_cast<std::size_t>(margin + width + 12), ' ');
+  int next_free = 0;  // labels never touch: one blank at least between them
   for (int k = 0; k <= 4; ++k) {
     const double v = lo + (hi - lo) * k / 4.0;
     const std::string lab = fortran_e(v, 4);
     const int col = margin + width * k / 4;
     int start = k == 0 ? col : (k == 4 ? col - static_cast<int>(lab.size()) + 1
                                        : col - static_cast<int>(lab.size()) / 2);
-    start = std::max(0, start);
+    start = std::max(next_free, start);
+    next_free = start + static_cast<int>(lab.size()) + 1;
     for (std::size_t i = 0; i < lab.size() && start + i < line.size(); ++i)
       line[static_cast<std::size_t>(start) + i] = lab[i];
   }
