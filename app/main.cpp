@@ -130,8 +130,7 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
   }
 
   if (results.failure) {
-    std::cerr << fmt::format("frate: run stopped at t = {:.4f} s: {} in {}\n", results.failure->t,
-                             results.failure->message, results.failure->dof);
+    std::cerr << fmt::format("frate: {} (the outputs hold the run up to then)\n", results.failure->message);
     return numerical;
   }
   return ok;
