@@ -95,10 +95,15 @@ endif()
 
 # the reader fuzz target: clang's libFuzzer, outside make test
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND EXISTS ${CMAKE_SOURCE_DIR}/fuzz/fuzz_namelist.cpp)
-  add_executable(fuzz_namelist fuzz/fuzz_namelist.cpp)
-  target_compile_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address)
-  target_link_libraries(fuzz_namelist PRIVATE frate_lib)
+  # the reader's sources are compiled into the target itself, so that libFuzzer
+  # sees their coverage and ASan checks them, while frate_lib stays uninstrumented
+  file(GLOB FRATE_READER_SOURCES CONFIGURE_DEPENDS
+    src/namelist/*.cpp src/input/*.cpp src/output/input_listing.cpp src/core/errors.cpp)
+  add_executable(fuzz_namelist fuzz/fuzz_namelist.cpp ${FRATE_READER_SOURCES})
+  target_include_directories(fuzz_namelist PRIVATE include src)
+  target_compile_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_namelist PRIVATE fmt::fmt)
 endif()
 
 # ---- sweeps over MPI ranks (issue 7; optional, on when MPI is found) ---------
