@@ -95,7 +95,11 @@ std::string case_values(const frate::Study& study, const frate::Case& c) {
 int cmd_sweep(const SweepArgs& a) {
   // MPI only when mpirun started us; rank 0 speaks and writes
   std::unique_ptr<frate::MpiSession> mpi;
-  if (frate::have_mpi() && frate::mpi_launched()) mpi = std::make_unique<frate::MpiSession>();
+  const int rc = guarded(true, [&]() -> int {
+    if (frate::have_mpi() && frate::mpi_launched()) mpi = std::make_unique<frate::MpiSession>();
+    return ok;
+  });
+  if (rc != ok) return rc;
   const bool root = !mpi || mpi->rank() == 0;
 
   return guarded(root, [&]() -> int {
