@@ -108,7 +108,7 @@ Program infer_from(const namelist::Deck& deck) {
       }
       if (v->rank != 1 || v->fratf1.rows <= v->fratx1.rows) continue;
       // the last element the assignment reaches (1-based)
-      std::int64_t last = a.subscripts.size() == 1 ? a.subscripts[0] - 1 : 0;
+      std::int64_t last = a.subscripts.size() == 1 ? std::clamp<std::int64_t>(a.subscripts[0], -1000, 1000) - 1 : 0;
       for (const auto& x : a.values) last += std::min<std::int64_t>(x.repeat, 1'000'000);
       beyond_x1 = beyond_x1 || last > v->fratx1.rows;
     }

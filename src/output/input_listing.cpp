@@ -19,6 +19,7 @@ namespace {
 std::string fortran_f(double v, int decimals) {
   if (!std::isfinite(v)) return fortran_e(v);
   if (v == 0.0) return fmt::format("{:.{}f}", 0.0, decimals);
+  if (std::fabs(v) >= 1e7) return fortran_e(v);  // wider than the CDC's F fields
   std::string s = fmt::format("{:.{}f}", v, decimals);
   const double back = std::strtod(s.c_str(), nullptr);
   if (std::fabs(back - v) > 5e-5 * std::fabs(v)) return fortran_e(v);

@@ -198,12 +198,13 @@ TEST(ListingContent, EveryValueOfTheFratF1DeckIsListed) {
 TEST(ListingContent, ValuesTheFixedFormatWouldLose) {
   // F formats fall back to E where they would drop digits
   const Input in = parse_input(
-      test::x1_deck({{2, "DELTAT=.0025, STOPTM=3.0, RUNO=.004,"}, {10, "R=58.,79.,58.,79., GAPB=.012345,"}}),
+      test::x1_deck({{2, "DELTAT=.0025, STOPTM=3.0, RUNO=.004,"}, {10, "R=58.,79.,58.,79., GAPB=.012345, L=1.E8,"}}),
       "t.nml");
   const std::string s = input_listing(in);
   EXPECT_NE(s.find("DELTA T = .2500E-02\n"), std::string::npos);
   EXPECT_NE(s.find("RUN NO. .4000E-02\n"), std::string::npos);
   EXPECT_NE(s.find("GAPB   =   .1235E-01"), std::string::npos);
+  EXPECT_NE(s.find("L      =   .1000E+09\n"), std::string::npos);
   expect_every_value_listed(in);
 }
 

@@ -229,6 +229,9 @@ TEST(InputErrors, IndexOutOfRange) {
   EXPECT_INPUT_ERROR(x1_deck({{15, "NMODES=0, COEF(47,1)=1.,"}}), F1,
                      "t.nml:15:11: group MODAL, variable COEF(47,1): index (47,1) is out of range: COEF is COEF(46,4) "
                      "in FRATF1");
+  EXPECT_INPUT_ERROR(x1_deck({{10, "R=58.,79.,58.,79., K(-9223372036854775808)=1.,"}}), std::nullopt,
+                     "t.nml:10:20: group VEHIC, variable K(-9223372036854775808): index -9223372036854775808 is out "
+                     "of range: K has 12 elements in FRATX1 (FRATF1 has 28), K(1)..K(12)");
   EXPECT_INPUT_ERROR(x1_deck({{5, "FQ(1)=1.0,"}}), X1,
                      "t.nml:5:1: group EXCIT, variable FQ(1): FQ is a scalar and takes no subscript");
   EXPECT_INPUT_ERROR(x1_deck({{15, "NMODES=0, COEF(3)=1.,"}}), F1,
