@@ -121,9 +121,13 @@ void check_groups(const namelist::Deck& deck, const std::string& file) {
   const std::string order = "CONTRL, EXCIT, VEHIC, MODAL";
   for (const auto& g : deck.groups) {
     if (!detail::group_index(g.name)) {
+      std::string near;
+      for (std::string_view known : detail::group_order) {
+        if (detail::edit_distance(g.name, known) <= 2) near = fmt::format("; did you mean ${}?", known);
+      }
       throw InputError({file, g.line, g.column, g.name, {}},
-                       fmt::format("unknown namelist group ${} (the groups are {}, in that order)",
-                                   g.name, order));
+                       fmt::format("unknown namelist group ${}{} (the groups are {}, in that order)", g.name,
+                                   near, order));
     }
   }
   for (std::size_t i = 0; i < deck.groups.size(); ++i) {

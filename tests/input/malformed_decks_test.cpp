@@ -49,7 +49,7 @@ const std::map<std::string, std::string>& expected() {
     {"bad_stray_text.nml", ":1:1: text outside a namelist group: 'OLD' (a group starts with $NAME or &NAME)"},
     {"bad_too_many_values.nml", ":21:18: group VEHIC, variable M: too many values: M has 3 elements in FRATX1 (FRATF1 has 7), and the values run past M(3)"},
     {"bad_trailer_name_needs_coef.nml", ":47: group MODAL, variable COEF(1,1): value 0 (the default) and all of COEF(1..46,1) are 0: FRATF1 needs a mode shape for each of the NMODES = 1 modes"},
-    {"bad_unknown_group.nml", ":7:1: group EXCITE: unknown namelist group $EXCITE (the groups are CONTRL, EXCIT, VEHIC, MODAL, in that order)"},
+    {"bad_unknown_group.nml", ":7:1: group EXCITE: unknown namelist group $EXCITE; did you mean $EXCIT? (the groups are CONTRL, EXCIT, VEHIC, MODAL, in that order)"},
     {"bad_unknown_variable.nml", ":3:26: group CONTRL, variable STOPTN: unknown variable STOPTN; did you mean STOPTM?"},
     {"bad_utf16.nml", ":1:1: the deck is not text: byte 0xFF is not valid UTF-8"},
     {"bad_wrong_group.nml", ":27:11: group VEHIC, variable FQ: FQ belongs to group EXCIT, not VEHIC"},

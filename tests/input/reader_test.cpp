@@ -157,8 +157,8 @@ TEST(InputErrors, VariableInTheWrongGroupOrProgram) {
 
 TEST(InputErrors, UnknownGroup) {
   EXPECT_INPUT_ERROR(x1_deck({{4, "$EXCITE"}}), X1,
-                     "t.nml:4:1: group EXCITE: unknown namelist group $EXCITE (the groups are CONTRL, EXCIT, "
-                     "VEHIC, MODAL, in that order)");
+                     "t.nml:4:1: group EXCITE: unknown namelist group $EXCITE; did you mean $EXCIT? (the groups are "
+                     "CONTRL, EXCIT, VEHIC, MODAL, in that order)");
 }
 
 TEST(InputErrors, MissingGroup) {
