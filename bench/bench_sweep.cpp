@@ -6,6 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <string>
 #include <vector>
@@ -108,5 +110,40 @@ void BM_SweepSpeedupAndOverhead(benchmark::State& state) {
   state.counters["overhead_us_per_case"] = 1e6 * (one - plain) / n;
 }
 BENCHMARK(BM_SweepSpeedupAndOverhead)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+// the overhead again in CPU time of the calling thread, which other load on the
+// machine disturbs much less than wall time: one case through the runner against
+// the plain build_model + run of the same deck
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void BM_SweepCaseOverheadCpu(benchmark::State& state) {
+  const frate::Study study = bench_study();
+  const frate::Input base = bench_deck();
+  const auto cases = frate::expand_cases(study);
+  const frate::CaseRunner runner = frate::make_case_runner(base, study);
+  const frate::CompatProfile profile = frate::compat_profile(frate::Fidelity::documented, base.program);
+  double plain = 0.0, swept = 0.0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const frate::Case& c = cases[k++ % cases.size()];
+    const frate::Input in = frate::case_input(base, study, c);
+    double t0 = thread_cpu_s();
+    frate::Results r = frate::run(frate::build_model(in, profile), frate::default_run_options(in));
+    benchmark::DoNotOptimize(r.history.data());
+    plain += thread_cpu_s() - t0;
+    t0 = thread_cpu_s();
+    benchmark::DoNotOptimize(runner(c).data());
+    swept += thread_cpu_s() - t0;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["plain_run_cpu_ms"] = 1e3 * plain / n;
+  state.counters["sweep_case_cpu_ms"] = 1e3 * swept / n;
+  state.counters["overhead_cpu_us"] = 1e6 * (swept - plain) / n;
+}
+BENCHMARK(BM_SweepCaseOverheadCpu)->Unit(benchmark::kMillisecond)->Iterations(64);
 
 }  // namespace
