@@ -34,14 +34,15 @@ struct TruckMemory {
   RollMemory roll;     // roll snubber
 };
 
-/// Motion the truck's springs see.
+/// Motion the truck's springs see. An aggregate without member initialisers, so the
+/// engine fills it without a memset; write `TruckKinematics k{}` for a zeroed one.
 struct TruckKinematics {
-  double x = 0, z = 0, phi = 0, xd = 0, zd = 0, phid = 0;  // truck X1, Z1, φ1 and rates
-  double zi_left = 0, zi_lat = 0, zi_right = 0;            // ZI(1), ZI(2), ZI(3), in
-  double zid_left = 0, zid_lat = 0, zid_right = 0;         // their rates, in/s
-  double z_cp = 0, zd_cp = 0;      // carbody centre plate point, vertical (incl. modal), in
-  double x_cp = 0, xd_cp = 0;      // carbody spring-5 point, lateral (incl. modal), in
-  double phi_cp = 0, phid_cp = 0;  // carbody section roll at the truck (incl. modal), rad
+  double x, z, phi, xd, zd, phid;     // truck X1, Z1, φ1 (in, in, rad) and rates
+  double zi_left, zi_lat, zi_right;   // ZI(1), ZI(2), ZI(3), in
+  double zid_left, zid_lat, zid_right;  // their rates, in/s
+  double z_cp, zd_cp;      // carbody centre plate point, vertical (incl. modal), in
+  double x_cp, xd_cp;      // carbody spring-5 point, lateral (incl. modal), in
+  double phi_cp, phid_cp;  // carbody section roll at the truck (incl. modal), rad
 };
 
 /// Forces of one truck.
@@ -83,9 +84,9 @@ inline TruckDeflections truck_deflections(const TruckParams& p, const TruckKinem
   o.dd[0] = rail * k.zid_left - (k.zd - a * k.phid);
   o.d[2] = k.zi_right - (k.z + a * k.phi);
   o.dd[2] = rail * k.zid_right - (k.zd + a * k.phid);
-  const double two_a = 2.0 * a;
-  const double beta = two_a > 0.0 ? (k.zi_right - k.zi_left) / two_a : 0.0;
-  const double betad = two_a > 0.0 ? (k.zid_right - k.zid_left) / two_a : 0.0;
+  const double inv_span = a > 0.0 ? 0.5 / a : 0.0;  // 1/R(1)
+  const double beta = (k.zi_right - k.zi_left) * inv_span;
+  const double betad = (k.zid_right - k.zid_left) * inv_span;
   const double xi = k.zi_lat - p.haxl_half * beta;
   const double xid = k.zid_lat - p.haxl_half * betad;
   o.d[1] = xi - (k.x + p.haxl_half * k.phi);

@@ -15,8 +15,8 @@ namespace {
 /// relative deflection (carbody point - lading), z/x/φ and rates.
 struct Kinematics {
   elements::TruckKinematics truck[2];
-  double lad_d[4][3] = {};
-  double lad_dd[4][3] = {};
+  double lad_d[4][3];   // filled for the model's ladings only
+  double lad_dd[4][3];
 };
 
 /// Carbody points (reconstruction FRATX1.md §5, §6):
@@ -98,9 +98,9 @@ void derivatives_from_forces(const Model& m, const double* y, const double* f,
     const elements::TruckParams& p = c.truck[b];
     double gx, gz, gp;
     elements::truck_generalized(p, f + 6 * b, gx, gz, gp);
-    dydt[2 * tx[b]] = (gx + hunt[b]) / p.mass;
-    dydt[2 * tz[b]] = gz / p.mass - g;
-    dydt[2 * tp[b]] = gp / p.roll_inertia;
+    dydt[2 * tx[b]] = (gx + hunt[b]) * c.inv_truck_mass[b];
+    dydt[2 * tz[b]] = gz * c.inv_truck_mass[b] - g;
+    dydt[2 * tp[b]] = gp * c.inv_truck_inertia[b];
   }
 
   // carbody: F4, F5, F6 of each truck act on it at the centre plates (y = ±L/2)
@@ -122,15 +122,15 @@ void derivatives_from_forces(const Model& m, const double* y, const double* f,
     mtheta -= l.dlad * fl[0];
     malpha -= l.dlad * fl[1];
     q_lad += l.c_z * fl[0] + l.c_x * fl[1] + l.c_phi * fl[2];
-    dydt[2 * m.lading_z(i)] = fl[0] / l.m - g;
-    dydt[2 * m.lading_x(i)] = fl[1] / l.m;
-    dydt[2 * m.lading_phi(i)] = fl[2] / l.inertia;
+    dydt[2 * m.lading_z(i)] = fl[0] * l.inv_m - g;
+    dydt[2 * m.lading_x(i)] = fl[1] * l.inv_m;
+    dydt[2 * m.lading_phi(i)] = fl[2] * l.inv_inertia;
   }
-  dydt[2 * d.x_c] = fx / c.m3;
-  dydt[2 * d.z_c] = fz / c.m3 - g;
-  dydt[2 * d.phi_c] = mphi / c.i3;
-  dydt[2 * d.theta] = mtheta / c.i4;
-  dydt[2 * d.alpha] = malpha / c.i5;
+  dydt[2 * d.x_c] = fx * c.inv_m3;
+  dydt[2 * d.z_c] = fz * c.inv_m3 - g;
+  dydt[2 * d.phi_c] = mphi * c.inv_i3;
+  dydt[2 * d.theta] = mtheta * c.inv_i4;
+  dydt[2 * d.alpha] = malpha * c.inv_i5;
   // torsion mode, unit modal mass: η̈ = Q - 2ζωη̇ - ω²η
   if (c.has_mode) {
     q += c.lading_q_sign * q_lad;

@@ -41,8 +41,13 @@ void fill(Frame& f, double t, const std::vector<double>& y, const std::vector<do
 
 /// Index of the first non-finite or unbounded entry of y or ydot, or -1.
 int blown_entry(const std::vector<double>& y, const std::vector<double>& ydot, double limit) {
+  // one branch-free pass (NaN fails every comparison), then locate only when needed
+  bool bad = false;
   for (std::size_t i = 0; i < y.size(); ++i)
-    if (!std::isfinite(y[i]) || std::abs(y[i]) > limit || !std::isfinite(ydot[i])) return static_cast<int>(i);
+    bad |= !(std::abs(y[i]) <= limit) | !(std::abs(ydot[i]) <= 1e300);
+  if (!bad) return -1;
+  for (std::size_t i = 0; i < y.size(); ++i)
+    if (!(std::abs(y[i]) <= limit) || !(std::abs(ydot[i]) <= 1e300)) return static_cast<int>(i);
   return -1;
 }
 

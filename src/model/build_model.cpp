@@ -211,6 +211,14 @@ Model build_model(const Input& in, const CompatProfile& cp) {
   k.i4 = v.inert[3];
   k.i5 = v.inert[4];
   for (int b = 0; b < 2; ++b) {
+    k.inv_truck_mass[b] = 1.0 / k.truck[b].mass;
+    k.inv_truck_inertia[b] = 1.0 / k.truck[b].roll_inertia;
+  }
+  k.inv_m3 = 1.0 / k.m3;
+  k.inv_i3 = 1.0 / k.i3;
+  k.inv_i4 = 1.0 / k.i4;
+  k.inv_i5 = 1.0 / k.i5;
+  for (int b = 0; b < 2; ++b) {
     k.c_phi[b] = c[b];
     k.c_z[b] = c[6 + b];
     // the spring-5 point is HTRK/2 below the centre plate plane where COEF13 is taken
@@ -232,6 +240,8 @@ Model build_model(const Input& in, const CompatProfile& cp) {
     l.c_phi = c[2 + i];
     l.c_z = c[8 + i];
     l.c_x = c[14 + i];
+    l.inv_m = 1.0 / l.m;
+    l.inv_inertia = 1.0 / l.inertia;
   }
   k.has_mode = has_mode;
   k.omega2 = m.omega[0] * m.omega[0];

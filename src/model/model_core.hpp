@@ -19,6 +19,7 @@ struct LadingCore {
   double rlad = 0.0;     // RLAD, in lateral
   elements::LinearSpringDamper z, x, phi;  // KLAD/CLAD (3i+1, 3i+2, 3i+3)
   double c_phi = 0.0, c_z = 0.0, c_x = 0.0;  // COEF(2+i), COEF(8+i), COEF(14+i)
+  double inv_m = 0.0, inv_inertia = 0.0;     // 1/MLAD, 1/INLAD
 };
 
 struct ModelCore {
@@ -27,6 +28,9 @@ struct ModelCore {
   double cp_lever = 0.0;   // H/2 + HTRK/2: carbody c.g. to the spring-5 point, in
   double m3 = 0.0;         // M(3), lb.s²/in
   double i3 = 0.0, i4 = 0.0, i5 = 0.0;  // INERT(3..5): roll, pitch, yaw, in.lb.s²
+  // reciprocals for the equations of motion: trucks (mass, roll inertia), carbody
+  std::array<double, 2> inv_truck_mass{}, inv_truck_inertia{};
+  double inv_m3 = 0.0, inv_i3 = 0.0, inv_i4 = 0.0, inv_i5 = 0.0;
   // torsion mode at the trucks (index 0 = B, 1 = A)
   std::array<double, 2> c_phi{};      // COEF(1), COEF(2): section roll
   std::array<double, 2> c_z{};        // COEF(7), COEF(8): centre plate Z

@@ -29,7 +29,7 @@ TruckParams example_truck(double lever) {
 }
 
 TruckKinematics example_state() {
-  TruckKinematics k;
+  TruckKinematics k{};
   k.x = 0.01;
   k.z = -0.44;
   k.phi = 0.002;
