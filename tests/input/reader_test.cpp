@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "frate/errors.hpp"
 #include "frate/input.hpp"
 #include "input/deck_util.hpp"
@@ -127,6 +129,14 @@ TEST(InputRead, ProgramInference) {
   EXPECT_EQ(inferred(x1_deck()), X1);
   // an explicit program wins
   EXPECT_EQ(parse_input(x1_deck(), "t.nml", F1).program, F1);
+}
+
+TEST(InputRead, ManualDecksParse) {
+  // the specification's own copies of the decks
+  const std::string dir = std::string(FRATE_SHARED_DIR) + "/manual/decks/";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no " << dir;
+  EXPECT_EQ(read_input(dir + "fradx1.nml").program, X1);
+  EXPECT_EQ(read_input(dir + "fradf1.nml").program, F1);
 }
 
 TEST(InputRead, ReadInputFromFile) {
