@@ -1,6 +1,8 @@
 // The key acceptance test: the compat-1981 listing of the manual's example, scored
 // by the manual's own frate-compare against every number Figs. 4.6-4.7 print.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "frate/compat.hpp"
+#include "frate/input.hpp"
 #include "frate/listing.hpp"
 #include "frate/run.hpp"
 #include "model/fixtures.hpp"
@@ -37,27 +40,83 @@ int compare_score(const std::string& listing, const std::string& name, std::stri
   return std::stoi(mt.str(1));
 }
 
+const std::string example_deck = FRATE_SOURCE_DIR "/examples/fradx1.nml";
+
 TEST(ModelCompare, Compat1981ReproducesTheManualsPrintedNumbers) {
-  const Input in = testing::fratx1_example();
-  const CompatProfile cp = compat_profile(Fidelity::compat1981, Program::FRATX1);
-  const Model m = build_model(in, cp);
-  RunOptions o = default_run_options(in);
-  Input short_run = in;
-  short_run.contrl.stoptm = 0.02;  // the DEBUG window is 0..0.01
-  const Model ms = build_model(short_run, cp);
-  const Results r = run(ms, o);
+  Input in = read_input(example_deck);
+  in.contrl.stoptm = 0.02;  // the DEBUG window is 0..0.01
+  const Model m = build_model(in, compat_profile(Fidelity::compat1981, Program::FRATX1));
+  const Results r = run(m, default_run_options(in));
   ASSERT_FALSE(r.failure.has_value());
-  const std::string listing = "INPUT PARAMETERS FOR FRATX1, RUN NO. .11\n\n" + run_listing(ms, r);
+  const std::string listing = "INPUT PARAMETERS FOR FRATX1, RUN NO. .11\n\n" + run_listing(m, r);
   std::string summary;
   const int ok = compare_score(listing, "fratx1_1981", &summary);
   std::printf("frate-compare: %s\n", summary.c_str());
   EXPECT_GE(ok, 187) << summary;
-  (void)m;
+}
+
+TEST(ModelCompare, TheFixtureIsTheExampleDeck) {
+  // the model tests use the in-code fixture; it must give the same run as the deck
+  Input deck = read_input(example_deck);
+  Input fix = testing::fratx1_example();
+  deck.contrl.stoptm = fix.contrl.stoptm = 0.05;
+  const CompatProfile cp = compat_profile(Fidelity::compat1981, Program::FRATX1);
+  const Results a = run(deck, cp, default_run_options(deck));
+  const Results b = run(fix, cp, default_run_options(fix));
+  ASSERT_EQ(a.debug.size(), b.debug.size());
+  for (std::size_t i = 0; i < a.debug.size(); ++i) {
+    EXPECT_EQ(a.debug[i].y, b.debug[i].y);
+    EXPECT_EQ(a.debug[i].force, b.debug[i].force);
+  }
+}
+
+/// Peak |wheel load| range and |roll| over the stored part of the example (9.5..19 s).
+struct Peaks {
+  double wheel_min = 1e30, wheel_max = 0.0, roll_truck = 0.0, roll_car = 0.0, eta = 0.0;
+};
+
+Peaks peaks_of(const Model& m, const Results& r) {
+  Peaks p;
+  for (const Frame& f : r.history) {
+    for (int k : {0, 2, 6, 8}) {
+      p.wheel_min = std::min(p.wheel_min, f.force[k]);
+      p.wheel_max = std::max(p.wheel_max, f.force[k]);
+    }
+    p.roll_truck = std::max({p.roll_truck, std::abs(f.y[Model::disp(m.dof.phi_b)]), std::abs(f.y[Model::disp(m.dof.phi_a)])});
+    p.roll_car = std::max(p.roll_car, std::abs(f.y[Model::disp(m.dof.phi_c)]));
+    p.eta = std::max(p.eta, std::abs(f.y[Model::disp(m.dof.eta)]));
+  }
+  return p;
+}
+
+TEST(ModelCompare, DifferenceBetweenTheModesOnTheExample) {
+  const Input in = read_input(example_deck);
+  Peaks p[2];
+  int i = 0;
+  for (Fidelity fid : {Fidelity::compat1981, Fidelity::documented}) {
+    const Model m = build_model(in, compat_profile(fid, Program::FRATX1));
+    const Results r = run(m, default_run_options(in));
+    ASSERT_FALSE(r.failure.has_value());
+    ASSERT_FALSE(r.history.empty());
+    p[i++] = peaks_of(m, r);
+  }
+  std::printf("%-34s %12s %12s\n", "example fradx1, 9.5..19 s", "compat 1981", "documented");
+  std::printf("%-34s %12.0f %12.0f\n", "min wheel load F1/F3/F7/F9, lb", p[0].wheel_min, p[1].wheel_min);
+  std::printf("%-34s %12.0f %12.0f\n", "max wheel load, lb", p[0].wheel_max, p[1].wheel_max);
+  std::printf("%-34s %12.5f %12.5f\n", "max |truck roll|, rad", p[0].roll_truck, p[1].roll_truck);
+  std::printf("%-34s %12.5f %12.5f\n", "max |carbody roll|, rad", p[0].roll_car, p[1].roll_car);
+  std::printf("%-34s %12.5f %12.5f\n", "max |eta|", p[0].eta, p[1].eta);
+  // the documented truck dampers C(1)..C(5) act: the rocking response is smaller
+  EXPECT_LT(p[1].roll_car, p[0].roll_car);
+  EXPECT_LT(p[1].wheel_max, p[0].wheel_max);
+  EXPECT_GT(p[1].wheel_min, p[0].wheel_min);
+  // but it is the same car on the same track: within a factor of two
+  EXPECT_GT(p[1].roll_car, 0.5 * p[0].roll_car);
 }
 
 TEST(ModelCompare, DocumentedModeDiffersFromThePrintout) {
   // the documented model is not the 1981 program: its dampers act, so t=.005 differs
-  Input in = testing::fratx1_example();
+  Input in = read_input(example_deck);
   in.contrl.stoptm = 0.02;
   const Model m = build_model(in, compat_profile(Fidelity::documented, Program::FRATX1));
   const Results r = run(m, default_run_options(in));
