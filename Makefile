@@ -6,7 +6,7 @@ DEBIAN_PACKAGES = cmake g++ make pkg-config python3 libeigen3-dev libfmt-dev lib
   plplot-driver-cairo libtomlplusplus-dev libopenmpi-dev openmpi-bin
 DEMO_OUT ?= demo-out
 
-.PHONY: all build deps test demo bench fuzz clean
+.PHONY: all build build-all deps test demo bench fuzz clean
 
 all: build
 
@@ -24,10 +24,15 @@ deps:
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 
+# build/frate alone
 build: $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target frate
+
+# the command, the tests and the benchmarks
+build-all: $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+test: build-all
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 demo: deps build
@@ -37,7 +42,7 @@ demo: deps build
 	@ls -1 $(DEMO_OUT) | sed 's/^/  /'
 	@echo "  listing.txt is the classic printout; plots/ holds one PNG and SVG per plot group."
 
-bench: build
+bench: build-all
 	$(BUILD)/frate_bench
 
 fuzz:
