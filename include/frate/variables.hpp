@@ -13,7 +13,10 @@ namespace frate {
 /// Sets a numeric variable by name, e.g. "FFSB", "K(4)", "PHAS(4)", "COEF(3,2)".
 /// Integers and logicals accept a double (logical: non-zero = .TRUE.).
 /// Throws InputError for an unknown name (with the nearest known name
-/// suggested), an index out of range, or a non-integral value for an integer.
+/// suggested), a variable the program lacks, a missing or extra subscript, an
+/// index out of range, a value that is not finite, a non-integral value for an
+/// integer, or an Input whose arrays make_defaults() did not size. Marks the
+/// element as set in Input::lines (line 0); call validate() afterwards.
 void set_variable(Input& input, std::string_view name, double value);
 
 /// Reads a variable by name, as a double. Same errors as set_variable().
