@@ -48,7 +48,8 @@ bench: build-all
 fuzz:
 	cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DFRATE_BUILD_TESTS=OFF -DFRATE_BUILD_BENCH=OFF
 	cmake --build build-fuzz --target fuzz_namelist -j $(JOBS)
-	./build-fuzz/fuzz_namelist -max_total_time=60 examples/
+	mkdir -p build-fuzz/corpus && cp examples/*.nml tests/decks/*.nml build-fuzz/corpus/
+	./build-fuzz/fuzz_namelist -max_total_time=60 build-fuzz/corpus
 
 clean:
 	rm -rf $(BUILD) build-fuzz $(DEMO_OUT)
