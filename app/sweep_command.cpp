@@ -170,6 +170,10 @@ int cmd_sweep(const SweepArgs& a) {
 }
 
 int cmd_track(const TrackArgs& a) {
+  if (a.deck.empty() && !a.truck_spacing_in) {
+    std::cerr << "frate track: the truck spacing is needed: give --deck DECK or --truck-spacing-in L\n";
+    return input_error;
+  }
   return guarded(true, [&]() -> int {
     frate::JointedTrack track;
     track.speed_mph = a.speed_mph;
@@ -182,8 +186,6 @@ int cmd_track(const TrackArgs& a) {
       spacing_in = deck->vehic.l;
     }
     if (a.truck_spacing_in) spacing_in = *a.truck_spacing_in;
-    if (!deck && !a.truck_spacing_in)
-      throw frate::InputError({"", 0, 0, "track", "L"}, "give --deck DECK or --truck-spacing-in L");
     const frate::RecsinInputs r = frate::jointed_track_excitation(track, spacing_in);
     const double p2 = deck ? deck->excit.phas[1] : 0.0;
     const double p5 = deck ? deck->excit.phas[4] : 0.0;
