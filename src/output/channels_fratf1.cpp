@@ -1,10 +1,276 @@
-// The FRATF1 output channels of Table 5-7 (placeholder until the FRATF1 model lands).
+// The FRATF1 output channels of Table 5-7 (19 IPLOT groups of four curves;
+// IPLOT has 20 places, the 20th selects nothing). Kinematics as in
+// docs/model.md and reconstruction/FRATF1.md: roll dz = +x.phi, dx = -z.phi;
+// pitch dz = +y.theta; yaw dx = +y.alpha; B truck at y = +L/2; both trailers
+// face the B end. Flatcar response points are the modal locations 19..46 of
+// Table 5-8: Z pairs (left x = -R(9)/2, right +R(9)/2) at seven stations from
+// the B end to the A end (19/20 B end, 21/22 B truck, 23/24 +OR(6), 25/26 centre,
+// 27/28 -OR(6), 29/30 A truck, 31/32 A end), then X at the same stations (33..46).
 
+#include <array>
+#include <cmath>
+
+#include "frate/channels.hpp"
 #include "output/channels_table.hpp"
+#include "output/model_view.hpp"
 
 namespace frate {
 
-std::span<const Channel> fratf1_channels() { return {}; }
-std::span<const std::string_view> fratf1_group_titles() { return {}; }
+namespace {
+
+using namespace frate::view;
+
+// Appendix B DOF numbers of FRATF1 (1-based)
+enum F1Dof : int {
+  X1 = 1, X2, X3, Z1, Z2, Z3, P1, P2, P3, TH, AL,  // trucks, flatcar
+  X4, X5, Z4, Z5, P4, P5, THV, ALV,                // B tandem, B trailer
+  X6, X7, Z6, Z7, P6, P7, THT, ALT,                // A tandem, A trailer
+  ETA1                                             // ETA1..ETA4 = 28..31
+};
+
+const Vehic& veh(const Model& m) { return input(m).vehic; }
+
+using Q = double (*)(const Model&, const Frame&, int);
+
+// the flexible flatcar's deflection at a modal location: sum over modes
+double modal(const Model& m, const Frame& f, int loc, Q q) {
+  double s = 0.0;
+  for (int mode = 1; mode <= input(m).modal.nmodes && mode <= 4; ++mode)
+    s += modal_coef(m, loc, mode) * q(m, f, fratf1_dof(m, ETA1 + mode - 1));
+  return s;
+}
+
+double v(const Model& m, const Frame& f, int dof, Q q) { return q(m, f, fratf1_dof(m, dof)); }
+
+// flatcar vertical motion on a side (-1 left, +1 right) at station y, modal location loc
+double flatcar_z(const Model& m, const Frame& f, int side, double y, int loc, Q q) {
+  return v(m, f, Z3, q) + y * v(m, f, TH, q) + side * veh(m).r[8] / 2.0 * v(m, f, P3, q) +
+         modal(m, f, loc, q);
+}
+
+// trailer (B: z, th, x, phi, al of the B trailer) points
+struct TrailerDofs { int z, th, x, phi, al; };
+constexpr TrailerDofs trailer_b{Z5, THV, X5, P5, ALV};
+constexpr TrailerDofs trailer_a{Z7, THT, X7, P7, ALT};
+
+double trailer_z(const Model& m, const Frame& f, const TrailerDofs& t, double y) {
+  return disp(m, f, fratf1_dof(m, t.z)) + y * disp(m, f, fratf1_dof(m, t.th));
+}
+// lateral motion of the trailer bottom, VH/2 below its c.g.
+double trailer_bottom_x(const Model& m, const Frame& f, const TrailerDofs& t, double vh, double y) {
+  return disp(m, f, fratf1_dof(m, t.x)) + vh / 2.0 * disp(m, f, fratf1_dof(m, t.phi)) +
+         y * disp(m, f, fratf1_dof(m, t.al));
+}
+
+// ladings 1-2 ride the B trailer, 3-4 the A trailer
+const TrailerDofs& trailer_of(int lading) { return lading <= 2 ? trailer_b : trailer_a; }
+
+template <int I>
+double lad_z_input(const Model& m, const Frame& f) {
+  const Vehic& vv = veh(m);
+  const TrailerDofs& t = trailer_of(I);
+  const double th = disp(m, f, fratf1_dof(m, t.th));
+  return disp(m, f, fratf1_dof(m, t.z)) + vv.dlad[I - 1] * std::sin(th) - vv.hl[I - 1] * (1.0 - std::cos(th)) +
+         vv.rlad[I - 1] * disp(m, f, fratf1_dof(m, t.phi));
+}
+template <int I>
+double lad_x_input(const Model& m, const Frame& f) {
+  const Vehic& vv = veh(m);
+  const TrailerDofs& t = trailer_of(I);
+  return disp(m, f, fratf1_dof(m, t.x)) - vv.hl[I - 1] * disp(m, f, fratf1_dof(m, t.phi)) +
+         vv.dlad[I - 1] * disp(m, f, fratf1_dof(m, t.al));
+}
+template <int I>
+double lad_z(const Model& m, const Frame& f) { return disp(m, f, lading_dof(m, I, 0)); }
+template <int I>
+double lad_x(const Model& m, const Frame& f) { return disp(m, f, lading_dof(m, I, 1)); }
+template <int I>
+double lad_z_acc(const Model& m, const Frame& f) { return acc(m, f, lading_dof(m, I, 0)) / gravity(m); }
+template <int I>
+double lad_x_acc(const Model& m, const Frame& f) { return acc(m, f, lading_dof(m, I, 1)) / gravity(m); }
+// a lading corner (BX, BY, BZ) rolls with its lading, pitches and yaws with its trailer
+template <int I>
+double corner_z_acc(const Model& m, const Frame& f) {
+  const Vehic& vv = veh(m);
+  return (acc(m, f, lading_dof(m, I, 0)) + vv.bx * acc(m, f, lading_dof(m, I, 2)) +
+          vv.by * acc(m, f, fratf1_dof(m, trailer_of(I).th))) / gravity(m);
+}
+template <int I>
+double corner_x_acc(const Model& m, const Frame& f) {
+  const Vehic& vv = veh(m);
+  return (acc(m, f, lading_dof(m, I, 1)) - vv.bz * acc(m, f, lading_dof(m, I, 2)) +
+          vv.by * acc(m, f, fratf1_dof(m, trailer_of(I).al))) / gravity(m);
+}
+
+double deg(const Model& m, const Frame& f, int dof) { return disp(m, f, fratf1_dof(m, dof)) * deg_per_rad(m); }
+double half_l(const Model& m) { return veh(m).l / 2.0; }
+double or6(const Model& m) { return veh(m).or_[5]; }
+
+// group 1: input motions, vertical
+double g1c1(const Model&, const Frame& f) { return zi(f, 1); }
+double g1c2(const Model&, const Frame& f) { return zi(f, 3) - zi(f, 1); }
+double g1c3(const Model&, const Frame& f) { return zi(f, 4); }
+double g1c4(const Model&, const Frame& f) { return zi(f, 6) - zi(f, 4); }
+// group 2: truck motions, lateral
+double g2c1(const Model&, const Frame& f) { return zi(f, 2); }
+double g2c2(const Model& m, const Frame& f) { return v(m, f, X1, disp); }
+double g2c3(const Model&, const Frame& f) { return zi(f, 5); }
+double g2c4(const Model& m, const Frame& f) { return v(m, f, X2, disp); }
+// groups 3 and 4: wheel-rail forces
+double g3c1(const Model& m, const Frame& f) { return spring_force(m, f, 1); }
+double g3c2(const Model& m, const Frame& f) { return spring_force(m, f, 2); }
+double g3c3(const Model& m, const Frame& f) { return spring_force(m, f, 3); }
+double g3c4(const Model& m, const Frame& f) { return spring_force(m, f, 6) / 25.0; }
+double g4c1(const Model& m, const Frame& f) { return spring_force(m, f, 7); }
+double g4c2(const Model& m, const Frame& f) { return spring_force(m, f, 8); }
+double g4c3(const Model& m, const Frame& f) { return spring_force(m, f, 9); }
+double g4c4(const Model& m, const Frame& f) { return spring_force(m, f, 12) / 25.0; }
+// group 5: truck and carbody roll (the carbody's section roll at the centre plates, locations 4 and 9)
+double g5c1(const Model& m, const Frame& f) { return deg(m, f, P1); }
+double g5c2(const Model& m, const Frame& f) { return (v(m, f, P3, disp) + modal(m, f, 4, disp)) * deg_per_rad(m); }
+double g5c3(const Model& m, const Frame& f) { return deg(m, f, P2); }
+double g5c4(const Model& m, const Frame& f) { return (v(m, f, P3, disp) + modal(m, f, 9, disp)) * deg_per_rad(m); }
+// group 6: trailer roll
+double g6c1(const Model& m, const Frame& f) { return deg(m, f, P4); }
+double g6c2(const Model& m, const Frame& f) { return deg(m, f, P5); }
+double g6c3(const Model& m, const Frame& f) { return deg(m, f, P6); }
+double g6c4(const Model& m, const Frame& f) { return deg(m, f, P7); }
+// groups 7 and 8: flatcar vertical motion, left and right side
+double g7c1(const Model& m, const Frame& f) { return flatcar_z(m, f, -1, half_l(m), 21, disp); }
+double g7c2(const Model& m, const Frame& f) { return flatcar_z(m, f, -1, or6(m), 23, disp); }
+double g7c3(const Model& m, const Frame& f) { return flatcar_z(m, f, -1, 0.0, 25, disp); }
+double g7c4(const Model& m, const Frame& f) { return flatcar_z(m, f, -1, -half_l(m), 29, disp); }
+double g8c1(const Model& m, const Frame& f) { return flatcar_z(m, f, +1, half_l(m), 22, disp); }
+double g8c2(const Model& m, const Frame& f) { return flatcar_z(m, f, +1, or6(m), 24, disp); }
+double g8c3(const Model& m, const Frame& f) { return flatcar_z(m, f, +1, 0.0, 26, disp); }
+double g8c4(const Model& m, const Frame& f) { return flatcar_z(m, f, +1, -half_l(m), 30, disp); }
+// group 9: trailer vertical motions at their ends (B end = hitch end, OR(7|9); A end = tandem end, OR(8|10))
+double g9c1(const Model& m, const Frame& f) { return trailer_z(m, f, trailer_b, veh(m).or_[6]); }
+double g9c2(const Model& m, const Frame& f) { return trailer_z(m, f, trailer_b, -veh(m).or_[7]); }
+double g9c3(const Model& m, const Frame& f) { return trailer_z(m, f, trailer_a, veh(m).or_[8]); }
+double g9c4(const Model& m, const Frame& f) { return trailer_z(m, f, trailer_a, -veh(m).or_[9]); }
+// group 10: trailer lateral motions, trailer bottom
+double g10c1(const Model& m, const Frame& f) { return trailer_bottom_x(m, f, trailer_b, veh(m).vh, veh(m).or_[6]); }
+double g10c2(const Model& m, const Frame& f) { return trailer_bottom_x(m, f, trailer_b, veh(m).vh, -veh(m).or_[7]); }
+double g10c3(const Model& m, const Frame& f) { return trailer_bottom_x(m, f, trailer_a, veh(m).vhr, veh(m).or_[8]); }
+double g10c4(const Model& m, const Frame& f) { return trailer_bottom_x(m, f, trailer_a, veh(m).vhr, -veh(m).or_[9]); }
+// groups 18 and 19: truck and carbody accelerations
+double g18c1(const Model& m, const Frame& f) { return v(m, f, Z1, acc) / gravity(m); }
+double g18c2(const Model& m, const Frame& f) { return v(m, f, X1, acc) / gravity(m); }
+double g18c3(const Model& m, const Frame& f) { return (v(m, f, Z1, acc) + veh(m).r[0] / 2.0 * v(m, f, P1, acc)) / gravity(m); }
+double g18c4(const Model& m, const Frame& f) { return (v(m, f, Z3, acc) + half_l(m) * v(m, f, TH, acc) + modal(m, f, 2, acc)) / gravity(m); }
+double g19c1(const Model& m, const Frame& f) { return v(m, f, Z2, acc) / gravity(m); }
+double g19c2(const Model& m, const Frame& f) { return v(m, f, X2, acc) / gravity(m); }
+double g19c3(const Model& m, const Frame& f) { return (v(m, f, Z2, acc) + veh(m).r[2] / 2.0 * v(m, f, P2, acc)) / gravity(m); }
+double g19c4(const Model& m, const Frame& f) { return (v(m, f, Z3, acc) - half_l(m) * v(m, f, TH, acc) + modal(m, f, 7, acc)) / gravity(m); }
+
+constexpr Program F = Program::FRATF1;
+
+const std::array<Channel, 76> table{{
+    {F, 1, 1, "g01c1_z_input_b_left", "Z INPUT, B TRUCK, LEFT SIDE, IN.", "in", g1c1},
+    {F, 1, 2, "g01c2_crosslevel_b", "CROSSLEVEL, B TRUCK, IN.", "in", g1c2},
+    {F, 1, 3, "g01c3_z_input_a_left", "Z INPUT, A TRUCK, LEFT SIDE, IN.", "in", g1c3},
+    {F, 1, 4, "g01c4_crosslevel_a", "CROSSLEVEL, A TRUCK, IN.", "in", g1c4},
+    {F, 2, 1, "g02c1_x_input_b", "X INPUT, B TRUCK AT TRACK, IN.", "in", g2c1},
+    {F, 2, 2, "g02c2_x_truck_b", "X MOTION, B TRUCK C.G., IN.", "in", g2c2},
+    {F, 2, 3, "g02c3_x_input_a", "X INPUT, A TRUCK AT TRACK, IN.", "in", g2c3},
+    {F, 2, 4, "g02c4_x_truck_a", "X MOTION, A TRUCK C.G., IN.", "in", g2c4},
+    {F, 3, 1, "g03c1_wheel_b_left_vertical", "VERTICAL, LEFT SIDE, LBS.", "lb", g3c1},
+    {F, 3, 2, "g03c2_wheel_b_lateral", "LATERAL, LBS.", "lb", g3c2},
+    {F, 3, 3, "g03c3_wheel_b_right_vertical", "VERTICAL, RIGHT SIDE, LBS.", "lb", g3c3},
+    {F, 3, 4, "g03c4_centreplate_roll_moment_b_div25", "ROLL MOMENT AT CENTERPLATE /25., IN. LBS.", "in.lb", g3c4},
+    {F, 4, 1, "g04c1_wheel_a_left_vertical", "VERTICAL, LEFT SIDE, LBS.", "lb", g4c1},
+    {F, 4, 2, "g04c2_wheel_a_lateral", "LATERAL, LBS.", "lb", g4c2},
+    {F, 4, 3, "g04c3_wheel_a_right_vertical", "VERTICAL, RIGHT SIDE, LBS.", "lb", g4c3},
+    {F, 4, 4, "g04c4_centreplate_roll_moment_a_div25", "ROLL MOMENT AT CENTERPLATE /25., IN. LBS.", "in.lb", g4c4},
+    {F, 5, 1, "g05c1_roll_truck_b", "ROLL ANGLE, B TRUCK C.G., DEGREES", "deg", g5c1},
+    {F, 5, 2, "g05c2_roll_carbody_at_b", "ROLL ANGLE, CARBODY AT B TRUCK, DEGREES", "deg", g5c2},
+    {F, 5, 3, "g05c3_roll_truck_a", "ROLL ANGLE, A TRUCK C.G., DEGREES", "deg", g5c3},
+    {F, 5, 4, "g05c4_roll_carbody_at_a", "ROLL ANGLE, CARBODY AT A TRUCK, DEGREES", "deg", g5c4},
+    {F, 6, 1, "g06c1_roll_tandem_b", "TANDEM, B TRAILER, DEGREES", "deg", g6c1},
+    {F, 6, 2, "g06c2_roll_trailer_b", "BODY, B TRAILER, DEGREES", "deg", g6c2},
+    {F, 6, 3, "g06c3_roll_tandem_a", "TANDEM, A TRAILER, DEGREES", "deg", g6c3},
+    {F, 6, 4, "g06c4_roll_trailer_a", "BODY, A TRAILER, DEGREES", "deg", g6c4},
+    {F, 7, 1, "g07c1_z_left_at_b_truck", "AT B TRUCK (L/2 FROM CENTER), IN.", "in", g7c1},
+    {F, 7, 2, "g07c2_z_left_at_or6", "AT +OR(6) FROM CENTER, IN.", "in", g7c2},
+    {F, 7, 3, "g07c3_z_left_at_centre", "AT CARBODY CENTER, IN.", "in", g7c3},
+    {F, 7, 4, "g07c4_z_left_at_a_truck", "AT A TRUCK, IN.", "in", g7c4},
+    {F, 8, 1, "g08c1_z_right_at_b_truck", "AT B TRUCK, IN.", "in", g8c1},
+    {F, 8, 2, "g08c2_z_right_at_or6", "AT +OR(6) FROM CENTER, IN.", "in", g8c2},
+    {F, 8, 3, "g08c3_z_right_at_centre", "AT CARBODY CENTER, IN.", "in", g8c3},
+    {F, 8, 4, "g08c4_z_right_at_a_truck", "AT A TRUCK, IN.", "in", g8c4},
+    {F, 9, 1, "g09c1_z_trailer_b_b_end", "B TRAILER, B END, IN.", "in", g9c1},
+    {F, 9, 2, "g09c2_z_trailer_b_a_end", "B TRAILER, A END, IN.", "in", g9c2},
+    {F, 9, 3, "g09c3_z_trailer_a_b_end", "A TRAILER, B END, IN.", "in", g9c3},
+    {F, 9, 4, "g09c4_z_trailer_a_a_end", "A TRAILER, A END, IN.", "in", g9c4},
+    {F, 10, 1, "g10c1_x_trailer_b_b_end", "B TRAILER, B END, IN.", "in", g10c1},
+    {F, 10, 2, "g10c2_x_trailer_b_a_end", "B TRAILER, A END, IN.", "in", g10c2},
+    {F, 10, 3, "g10c3_x_trailer_a_b_end", "A TRAILER, B END, IN.", "in", g10c3},
+    {F, 10, 4, "g10c4_x_trailer_a_a_end", "A TRAILER, A END, IN.", "in", g10c4},
+    {F, 11, 1, "g11c1_lading1_z_input", "INPUT LADING 1, IN.", "in", lad_z_input<1>},
+    {F, 11, 2, "g11c2_lading1_z", "RESPONSE LADING 1, IN.", "in", lad_z<1>},
+    {F, 11, 3, "g11c3_lading2_z_input", "INPUT LADING 2, IN.", "in", lad_z_input<2>},
+    {F, 11, 4, "g11c4_lading2_z", "RESPONSE LADING 2, IN.", "in", lad_z<2>},
+    {F, 12, 1, "g12c1_lading1_x_input", "INPUT LADING 1, IN.", "in", lad_x_input<1>},
+    {F, 12, 2, "g12c2_lading1_x", "RESPONSE LADING 1, IN.", "in", lad_x<1>},
+    {F, 12, 3, "g12c3_lading2_x_input", "INPUT LADING 2, IN.", "in", lad_x_input<2>},
+    {F, 12, 4, "g12c4_lading2_x", "RESPONSE LADING 2, IN.", "in", lad_x<2>},
+    {F, 13, 1, "g13c1_lading3_z_input", "INPUT LADING 3, IN.", "in", lad_z_input<3>},
+    {F, 13, 2, "g13c2_lading3_z", "RESPONSE LADING 3, IN.", "in", lad_z<3>},
+    {F, 13, 3, "g13c3_lading4_z_input", "INPUT LADING 4, IN.", "in", lad_z_input<4>},
+    {F, 13, 4, "g13c4_lading4_z", "RESPONSE LADING 4, IN.", "in", lad_z<4>},
+    {F, 14, 1, "g14c1_lading3_x_input", "INPUT LADING 3, IN.", "in", lad_x_input<3>},
+    {F, 14, 2, "g14c2_lading3_x", "RESPONSE LADING 3, IN.", "in", lad_x<3>},
+    {F, 14, 3, "g14c3_lading4_x_input", "INPUT LADING 4, IN.", "in", lad_x_input<4>},
+    {F, 14, 4, "g14c4_lading4_x", "RESPONSE LADING 4, IN.", "in", lad_x<4>},
+    {F, 15, 1, "g15c1_z_acc_lading1", "LADING 1, G'S", "g", lad_z_acc<1>},
+    {F, 15, 2, "g15c2_z_acc_lading2", "LADING 2, G'S", "g", lad_z_acc<2>},
+    {F, 15, 3, "g15c3_z_acc_lading3", "LADING 3, G'S", "g", lad_z_acc<3>},
+    {F, 15, 4, "g15c4_z_acc_lading4", "LADING 4, G'S", "g", lad_z_acc<4>},
+    {F, 16, 1, "g16c1_x_acc_lading1", "LADING 1, G'S", "g", lad_x_acc<1>},
+    {F, 16, 2, "g16c2_x_acc_lading2", "LADING 2, G'S", "g", lad_x_acc<2>},
+    {F, 16, 3, "g16c3_x_acc_lading3", "LADING 3, G'S", "g", lad_x_acc<3>},
+    {F, 16, 4, "g16c4_x_acc_lading4", "LADING 4, G'S", "g", lad_x_acc<4>},
+    {F, 17, 1, "g17c1_z_acc_lading1_corner", "Z ACCELERATION, CORNER LADING 1, G'S", "g", corner_z_acc<1>},
+    {F, 17, 2, "g17c2_z_acc_lading4_corner", "Z ACCELERATION, CORNER LADING 4, G'S", "g", corner_z_acc<4>},
+    {F, 17, 3, "g17c3_x_acc_lading1_corner", "X ACCELERATION, CORNER LADING 1, G'S", "g", corner_x_acc<1>},
+    {F, 17, 4, "g17c4_x_acc_lading4_corner", "X ACCELERATION, CORNER LADING 4, G'S", "g", corner_x_acc<4>},
+    {F, 18, 1, "g18c1_z_acc_truck_b", "Z ACCELERATION, B TRUCK C.G., G'S", "g", g18c1},
+    {F, 18, 2, "g18c2_x_acc_truck_b", "X ACCELERATION, B TRUCK C.G., G'S", "g", g18c2},
+    {F, 18, 3, "g18c3_z_acc_truck_b_right_wheel", "Z ACCELERATION, B TRUCK AT RIGHT WHEEL, G'S", "g", g18c3},
+    {F, 18, 4, "g18c4_z_acc_carbody_at_b", "Z ACCELERATION, CARBODY AT B TRUCK, G'S", "g", g18c4},
+    {F, 19, 1, "g19c1_z_acc_truck_a", "Z ACCELERATION, A TRUCK C.G., G'S", "g", g19c1},
+    {F, 19, 2, "g19c2_x_acc_truck_a", "X ACCELERATION, A TRUCK C.G., G'S", "g", g19c2},
+    {F, 19, 3, "g19c3_z_acc_truck_a_right_wheel", "Z ACCELERATION, A TRUCK AT RIGHT WHEEL, G'S", "g", g19c3},
+    {F, 19, 4, "g19c4_z_acc_carbody_at_a", "Z ACCELERATION OF CARBODY AT A TRUCK, G'S", "g", g19c4},
+}};
+
+constexpr std::array<std::string_view, 20> titles{
+    "INPUT MOTIONS, VERTICAL",
+    "TRUCK MOTIONS, LATERAL",
+    "WHEEL-RAIL FORCES, B TRUCK",
+    "WHEEL-RAIL FORCES, A TRUCK",
+    "TRUCK AND CARBODY ROLL MOTIONS",
+    "TRAILER ROLL MOTIONS",
+    "CARBODY VERTICAL MOTION, LEFT SIDE, (-R(9)/2.)",
+    "CARBODY VERTICAL MOTION, RIGHT SIDE, (+R(9)/2.)",
+    "TRAILER VERTICAL MOTIONS",
+    "TRAILER LATERAL MOTIONS, TRAILER BOTTOM",
+    "Z MOTION OF LADING IN B TRAILER",
+    "X MOTION OF LADING IN B TRAILER",
+    "Z MOTION OF LADING IN A TRAILER",
+    "X MOTION OF LADING IN A TRAILER",
+    "Z ACCELERATION, LADING C.G.",
+    "X ACCELERATION OF LADING C.G.",
+    "ACCELERATION AT CORNER OF LADING",
+    "ACCELERATION OF B TRUCK AND CARBODY",
+    "ACCELERATION OF A TRUCK AND CARBODY",
+    "(NOT IN USE)",
+};
+
+}  // namespace
+
+std::span<const Channel> fratf1_channels() { return table; }
+std::span<const std::string_view> fratf1_group_titles() { return titles; }
 
 }  // namespace frate

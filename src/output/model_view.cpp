@@ -20,6 +20,18 @@ double coef(const Model& m, int k) {
   return m.torsion_coef[static_cast<std::size_t>(k - 1)];
 }
 
+double modal_coef(const Model& m, int loc, int mode) {
+  const auto& c = m.input.modal.coef;
+  if (loc < 1 || loc > 46 || mode < 1 || mode > m.input.modal.nmodes) return 0.0;
+  const auto i = static_cast<std::size_t>((loc - 1) + 46 * (mode - 1));
+  return i < c.size() ? c[i] : 0.0;
+}
+
+int fratf1_dof(const Model& m, int appendix_b) {
+  // the model keeps Appendix B's numbering; DOFs beyond its size are absent
+  return (appendix_b >= 1 && appendix_b <= m.n_dof) ? appendix_b : 0;
+}
+
 namespace {
 double at(const std::vector<double>& v, int i) {
   return (i >= 0 && static_cast<std::size_t>(i) < v.size()) ? v[static_cast<std::size_t>(i)] : 0.0;

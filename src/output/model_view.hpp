@@ -25,6 +25,13 @@ int lading_dof(const Model& m, int lading, int component);
 /// Torsion / modal coefficient COEF(k) of mode 1 (FRATX1 Table 4-6), 1-based.
 double coef(const Model& m, int k);
 
+/// FRATF1 modal coefficient COEF(loc, mode) of Table 5-8 (1-based), 0 beyond NMODES.
+double modal_coef(const Model& m, int loc, int mode);
+
+/// The model's DOF number (1-based) of FRATF1's Appendix B DOF `appendix_b` (1..31);
+/// 0 when the configuration (NMAS) does not have it.
+int fratf1_dof(const Model& m, int appendix_b);
+
 // values of a frame; dof is 1-based, 0 gives 0
 double disp(const Model& m, const Frame& f, int dof);
 double vel(const Model& m, const Frame& f, int dof);

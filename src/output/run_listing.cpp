@@ -1,5 +1,6 @@
 // The run part of the classic printout, in the layout of Figures 4.6 and 4.7.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -70,7 +71,7 @@ void deflections(std::string& out, const Results& r) {
       col = 0;
     }
     line += fmt::format("{} = {:<10}", d.name, g4(d.value));
-    if (++col == 4) {
+    if (++col == 4 || d.name.rfind("THETA", 0) == 0) {  // a line ends at THETA (Fig. 5.6)
       out += line + "\n\n";
       line.clear();
       col = 0;
@@ -92,7 +93,7 @@ void debug_block(std::string& out, const Model& m, const Frame& f) {
   auto acc = [&](int dof) {
     if (acc_zero) return 0.0;
     const double a = f.ydot[Model::vel(dof)];
-    return m.rotational[dof] ? a : a / m.g;
+    return m.rotational[dof] && !m.compat.acc_column_all_over_g ? a : a / m.g;
   };
   out += fmt::format("DEBUG AT TIME = {}\n\n", time_str(f.t));
   out += "ZI(I) =";
@@ -104,20 +105,23 @@ void debug_block(std::string& out, const Model& m, const Frame& f) {
     out += fmt::format("{:<6}{:<15}{:<22}{:<22}{}\n", i, e_1p(force), e_1p(acc(dof)),
                        e_1p(f.y[Model::vel(dof)]), e_1p(f.y[Model::disp(dof)]));
   };
-  for (int i = 0; i < 12; ++i) row(i + 1, f.force[i], i);
+  for (int i = 0; i < m.n_springs; ++i) row(i + 1, f.force[i], i);  // F(I) beside DOF I
   out += "\n";
   for (int j = 0; j < 3 * m.n_lading; ++j) row(j + 1, f.force[m.n_springs + j], m.dof.lading + j);
   out += "\nMODE  ETADD          ETAD           ETA\n";
-  const int e = m.dof.eta;
-  out += fmt::format("{:<6}{:<15}{:<15}{}\n\n", 1, e_1p(f.ydot[Model::vel(e)]), e_1p(f.y[Model::vel(e)]),
-                     e_1p(f.y[Model::disp(e)]));
+  for (int md = 0; md < std::max(1, m.n_modes); ++md) {
+    const int e = m.dof.eta + md;
+    out += fmt::format("{:<6}{:<15}{:<15}{}\n", md + 1, e_1p(f.ydot[Model::vel(e)]), e_1p(f.y[Model::vel(e)]),
+                       e_1p(f.y[Model::disp(e)]));
+  }
+  out += "\n";
 }
 
 }  // namespace
 
 std::string run_listing(const Model& m, const Results& r) {
   std::string out;
-  mode_shape(out, m);
+  if (m.program == Program::FRATX1) mode_shape(out, m);
   deflections(out, r);
   separations(out, r);
   for (const Frame& f : r.debug) debug_block(out, m, f);

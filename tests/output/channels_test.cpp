@@ -65,6 +65,21 @@ TEST(OutputChannels, Fratx1TableHasFifteenGroupsOfFour) {
   EXPECT_EQ(frate::find_channel(frate::Program::FRATX1, "16.1"), nullptr);
 }
 
+TEST(OutputChannels, Fratf1TableHasNineteenGroupsOfFour) {
+  const auto chans = frate::all_channels(frate::Program::FRATF1);
+  ASSERT_EQ(chans.size(), 76u);  // Table 5-7: 19 groups; IPLOT(20) selects nothing
+  std::set<std::string_view> keys;
+  for (std::size_t i = 0; i < chans.size(); ++i) {
+    EXPECT_EQ(chans[i].program, frate::Program::FRATF1);
+    EXPECT_EQ(chans[i].group, static_cast<int>(i / 4) + 1);
+    EXPECT_EQ(chans[i].curve, static_cast<int>(i % 4) + 1);
+    keys.insert(chans[i].key);
+  }
+  EXPECT_EQ(keys.size(), 76u);
+  EXPECT_EQ(frate::group_title(frate::Program::FRATF1, 9), "TRAILER VERTICAL MOTIONS");
+  EXPECT_EQ(frate::find_channel(frate::Program::FRATF1, "20.1"), nullptr);
+}
+
 TEST(OutputChannels, SelectedGroupsFollowIplot) {
   const frate::Input in = frate::read_input(FRATE_SOURCE_DIR "/examples/fradx1.nml", frate::Program::FRATX1);
   const auto sel = frate::selected_channels(in);
