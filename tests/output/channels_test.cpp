@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <set>
+#include <fstream>
 #include <sstream>
 
 #include "frate/channels.hpp"
@@ -168,6 +169,20 @@ TEST(OutputJson, SummaryHasStatisticsOfEveryChannel) {
   }
   EXPECT_TRUE(j["failure"].is_null());
   EXPECT_TRUE(j["initial_deflections"].contains("Z(1)"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(OutputDocs, EveryChannelIsDocumented) {
+  std::ifstream f(FRATE_SOURCE_DIR "/docs/outputs.md");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string doc = ss.str();
+  for (frate::Program p : {frate::Program::FRATX1, frate::Program::FRATF1})
+    for (const frate::Channel& ch : frate::all_channels(p))
+      EXPECT_NE(doc.find("`" + std::string(ch.key) + "`"), std::string::npos) << ch.key << " is not in docs/outputs.md";
 }
 
 }  // namespace
