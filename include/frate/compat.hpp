@@ -66,6 +66,15 @@ struct CompatProfile {
   bool g_386 = false;
   /// FRATX1 1981 prints its ACCELERATION column as 0.
   bool acc_column_zero = false;
+  /// FRATF1 1981 prints DER/386 in the ACCELERATION column for every DOF, rotations and
+  /// modes included (row 7 at t=0: 59.49 rad/s² / 386 = .15413; FRATF1.md §1).
+  bool acc_column_all_over_g = false;
+
+  // FRATF1 trailers
+  /// Trailer and flatcar-top points use trigonometric pitch (z = y·sinθ + h·(1-cosθ)) and
+  /// the statics θV = atan(D/(VL3+VL4)) (FRATF1.md §4 A-2, §5 A-4), while the equations of
+  /// motion keep linear levers. Documented: linear kinematics, consistent with the levers.
+  bool trailer_trig_kinematics = false;
 
   double g_in_per_s2() const { return g_386 ? 386.0 : 9.80665 / 0.0254; }
   double deg_per_rad() const { return degrees_57_296 ? 57.296 : 57.29577951308232; }

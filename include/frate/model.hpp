@@ -21,14 +21,23 @@ namespace frate {
 
 struct ModelCore;  // force elements and precomputed constants (src/model/model_core.hpp)
 
-/// FRATX1 DOF indices (0-based), Appendix B order.
+/// DOF indices (0-based), Appendix B order. The first 11 are common to both programs.
+/// FRATF1 (Table 5-1): then X4 X5 Z4 Z5 PHI4 PHI5 THETAV ALPHAV (B tandem 4, B trailer 5),
+/// X6 X7 Z6 Z7 PHI6 PHI7 THETAT ALPHAT (A tandem 6, A trailer 7), ETA1..ETA4, ladings.
+/// Trailer indices are -1 in FRATX1.
 struct DofIndex {
   int x_b = 0, x_a = 1, x_c = 2;        // X1, X2, X3: lateral, in
   int z_b = 3, z_a = 4, z_c = 5;        // Z1, Z2, Z3: vertical, in
   int phi_b = 6, phi_a = 7, phi_c = 8;  // PHI1, PHI2, PHI3: roll, rad
   int theta = 9, alpha = 10;            // carbody pitch, yaw, rad
-  int eta = 11;                         // ETA1: torsion mode, modal coordinate (unit modal mass)
+  int eta = 11;                         // ETA1 (FRATX1: torsion mode; FRATF1: 27), unit modal mass;
+                                        // mode m (0-based) is eta + m
   int lading = 12;                      // first lading DOF; lading i (0-based): lading + 3i + {0 z, 1 x, 2 phi}
+  // FRATF1 trailers, index 0 = B (tandem 4, body 5), 1 = A (tandem 6, body 7)
+  int x_tandem[2] = {-1, -1}, x_body[2] = {-1, -1};
+  int z_tandem[2] = {-1, -1}, z_body[2] = {-1, -1};
+  int phi_tandem[2] = {-1, -1}, phi_body[2] = {-1, -1};
+  int pitch_body[2] = {-1, -1}, yaw_body[2] = {-1, -1};  // THETAV/ALPHAV, THETAT/ALPHAT
 };
 
 /// Force array index table: force[k] for k < n_springs is F(k+1) of Section 4.1;
@@ -39,10 +48,10 @@ struct Model {
   CompatProfile compat;
   Input input;                        // the deck the model was built from (for output code)
 
-  int n_modes = 1;                    // carbody modes (FRATX1: the torsion mode)
+  int n_modes = 1;                    // carbody modes (FRATX1: the torsion mode; FRATF1: NMODES)
   int n_lading = 0;                   // lading masses, 0..4
-  int n_dof = 12;                     // 12 + 3·n_lading
-  int n_springs = 12;                 // F(1..12)
+  int n_dof = 12;                     // FRATX1 12 + 3·n_lading; FRATF1 31 + 3·n_lading
+  int n_springs = 12;                 // F(1..12); FRATF1 F(1..28)
   int n_force = 12;                   // n_springs + 3·n_lading
   DofIndex dof;
 
@@ -51,7 +60,9 @@ struct Model {
   std::vector<double> mass;              // (n_dof) lb.s²/in or in.lb.s²; 1 for a mode
   std::vector<char> rotational;          // (n_dof) 1 for roll/pitch/yaw DOFs and modes
 
-  std::array<double, 18> torsion_coef{};  // COEF(1..18) of Table 4-6
+  std::array<double, 18> torsion_coef{};  // COEF(1..18) of Table 4-6 (FRATX1)
+  std::vector<double> modal_coef;         // (46 x n_modes) COEF(loc, mode), column-major (FRATF1)
+  int n_trailers = 0;                     // FRATF1: 0 (NMAS 3), 1 (NMAS 5), 2 (NMAS 7)
   std::array<double, 4> omega{};          // 2π·RF, rad/s
   std::array<double, 4> zeta{};           // ZETA
   double g = 386.0;                       // in/s², from the CompatProfile
@@ -70,8 +81,8 @@ struct Model {
 };
 
 /// Assembles the model. Throws ModelError when the deck cannot make a model
-/// (FRATF1 is not yet assembled; a mass or inertia the model needs is zero;
-/// NMODES > 1 for FRATX1; OR(1) = 0 with a torsion mode).
+/// (a mass or inertia the model needs is zero; NMODES > 1 for FRATX1; OR(1) = 0 with
+/// a torsion mode; a FRATF1 lading without its trailer).
 Model build_model(const Input& input, const CompatProfile& compat);
 
 }  // namespace frate

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "elements/truck.hpp"
+#include "engine/engine_detail.hpp"
+#include "frate/errors.hpp"
 #include "frate/run.hpp"
 #include "model/model_core.hpp"
 
@@ -83,9 +85,47 @@ elements::TruckMemory truck_memory(const SlipMemory& s) { return {s.disr4, {s.di
 
 Workspace::Workspace(const Model& m) : force(m.n_force, 0.0) {}
 
+namespace detail {
+
+void rail_inputs(const Model& m, double t, Workspace& ws) {
+  if (ws.statics) {
+    ws.zi.fill(0.0);
+    ws.zid.fill(0.0);
+    ws.hunt.fill(0.0);
+    ws.cached_t = -1e300;
+  } else if (t != ws.cached_t) {
+    m.core->exc.evaluate(t, ws.zi.data(), ws.zid.data(), ws.hunt.data());
+    ws.cached_t = t;
+  }
+}
+
+void truck_springs(const Model& m, const std::array<SlipMemory, 2>& slip,
+                   const elements::TruckKinematics (&k)[2], Workspace& ws) {
+  const ModelCore& c = *m.core;
+  for (int b = 0; b < 2; ++b) {
+    elements::TruckMemory mem = truck_memory(slip[b]);
+    if (ws.statics) {  // sliders unloaded: the zero-force deflection follows the state
+      const elements::TruckKinematics& tk = k[b];
+      mem.disr4 = tk.z - tk.z_cp;
+      const double d6 = tk.phi - tk.phi_cp;
+      const double gap = c.truck[b].roll.gap;
+      if (std::abs(d6) > gap) mem.roll = {d6 - gap * elements::sign_of(d6), d6 > 0 ? 1 : -1};
+    }
+    const elements::TruckForces tf = elements::truck_forces(c.truck[b], k[b], mem);
+    for (int j = 0; j < 6; ++j) ws.force[6 * b + j] = tf.f[j];
+    ws.slip_next[b] = {tf.next.disr4, tf.next.roll.disr, tf.next.roll.side};
+  }
+}
+
+}  // namespace detail
+
 void derivatives_from_forces(const Model& m, const double* y, const double* f,
                              const double* hunt, double* dydt) {
   const ModelCore& c = *m.core;
+  if (c.fratf1) {
+    detail::eom_fratf1(m, y, f, hunt, dydt);
+    return;
+  }
   const DofIndex& d = m.dof;
   const double g = c.g;
   const int n = m.n_dof;
@@ -144,18 +184,14 @@ void derivatives_from_forces(const Model& m, const double* y, const double* f,
 void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t,
                  const double* y, double* dydt, Workspace& ws) {
   const ModelCore& c = *m.core;
+  if (c.fratf1) {
+    detail::derivatives_fratf1(m, slip, t, y, dydt, ws);
+    return;
+  }
   const DofIndex& d = m.dof;
 
   // rail inputs and creep forces: a function of t only
-  if (ws.statics) {
-    ws.zi.fill(0.0);
-    ws.zid.fill(0.0);
-    ws.hunt.fill(0.0);
-    ws.cached_t = -1e300;
-  } else if (t != ws.cached_t) {
-    c.exc.evaluate(t, ws.zi.data(), ws.zid.data(), ws.hunt.data());
-    ws.cached_t = t;
-  }
+  detail::rail_inputs(m, t, ws);
 
   // the modal state the springs see (lagged by one evaluation when the switch asks)
   const double eta = y[2 * d.eta + 1], etad = y[2 * d.eta];
@@ -172,19 +208,7 @@ void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t
   kinematics(m, y, ws.zi.data(), ws.zid.data(), ek, ekd, k);
 
   // trucks: springs 1-6 and 7-12
-  for (int b = 0; b < 2; ++b) {
-    elements::TruckMemory mem = truck_memory(slip[b]);
-    if (ws.statics) {  // sliders unloaded: the zero-force deflection follows the state
-      const elements::TruckKinematics& tk = k.truck[b];
-      mem.disr4 = tk.z - tk.z_cp;
-      const double d6 = tk.phi - tk.phi_cp;
-      const double gap = c.truck[b].roll.gap;
-      if (std::abs(d6) > gap) mem.roll = {d6 - gap * elements::sign_of(d6), d6 > 0 ? 1 : -1};
-    }
-    const elements::TruckForces tf = elements::truck_forces(c.truck[b], k.truck[b], mem);
-    for (int j = 0; j < 6; ++j) ws.force[6 * b + j] = tf.f[j];
-    ws.slip_next[b] = {tf.next.disr4, tf.next.roll.disr, tf.next.roll.side};
-  }
+  detail::truck_springs(m, slip, k.truck, ws);
 
   // ladings: springs at the lading c.g., forces on the lading
   for (int i = 0; i < c.n_lading; ++i) {
@@ -200,6 +224,7 @@ void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t
 
 Energy energy(const Model& m, const State& s, double t) {
   const ModelCore& c = *m.core;
+  if (c.fratf1) throw ModelError("energy() covers the FRATX1 model only");
   const DofIndex& d = m.dof;
   const double* y = s.y.data();
   Energy e;

@@ -51,8 +51,9 @@ int blown_entry(const std::vector<double>& y, const std::vector<double>& ydot, d
   return -1;
 }
 
-// springs that are reset to zero instead of pulling (Section 4.1): 1, 3, 4, 7, 9, 10
-constexpr int separating_springs[] = {0, 2, 3, 6, 8, 9};
+// springs that are reset to zero instead of pulling (Section 4.1): 1, 3, 4, 7, 9, 10,
+// and in FRATF1 the tandem tyres 15, 17, 23, 25 (Table 5-4)
+constexpr int separating_springs[] = {0, 2, 3, 6, 8, 9, 14, 16, 22, 24};
 
 }  // namespace
 
@@ -147,6 +148,7 @@ Results run(const Model& m, const RunOptions& o) {
       derivatives(m, s.slip, t, y.data(), k1.data(), ws);
       s.slip = ws.slip_next;  // commit the slip memory
       for (int k : separating_springs) {
+        if (k >= m.n_springs) break;
         if (prev_force[k] > 0.0 && ws.force[k] == 0.0 &&
             static_cast<int>(res.separations.size()) < max_separations)
           res.separations.push_back({k + 1, t});

@@ -10,13 +10,12 @@
 
 #include "frate/errors.hpp"
 #include "frate/model.hpp"
+#include "model/assembly.hpp"
 #include "model/model_core.hpp"
 
 namespace frate {
 
-namespace {
-
-constexpr double pi = 3.14159265358979323846;
+namespace detail {
 
 void require_positive(double v, const char* name) {
   if (!(v > 0.0)) throw ModelError(fmt::format("{} must be positive for the model, got {}", name, v));
@@ -24,6 +23,12 @@ void require_positive(double v, const char* name) {
 
 /// Carbody dead weight on each truck, lading included (MCPL's C1, statics), lb.
 /// Moment balance about the trucks; on a symmetric deck both equal (M3 + ΣMLAD)·g/2.
+}  // namespace detail
+
+namespace {
+
+using namespace detail;
+
 std::array<double, 2> centre_plate_loads(const Vehic& v, int n_lading, double g) {
   double b = 0.5 * v.m[2] * g;
   double total = v.m[2] * g;
@@ -34,6 +39,10 @@ std::array<double, 2> centre_plate_loads(const Vehic& v, int n_lading, double g)
   }
   return {b, total - b};
 }
+
+}  // namespace
+
+namespace detail {
 
 elements::TruckParams make_truck(const Input& in, const CompatProfile& cp, int b, double f4s) {
   const Vehic& v = in.vehic;
@@ -117,11 +126,12 @@ Excitation make_excitation(const Input& in, double g, double deg) {
   return x;
 }
 
-}  // namespace
+}  // namespace detail
+
+using namespace detail;
 
 Model build_model(const Input& in, const CompatProfile& cp) {
-  if (in.program != Program::FRATX1)
-    throw ModelError("the FRATF1 model is not assembled yet (issue 5); run FRATX1 decks");
+  if (in.program == Program::FRATF1) return build_fratf1(in, cp);
   const Vehic& v = in.vehic;
   if (v.m.size() < 3 || v.inert.size() < 5 || v.k.size() < 12 || v.c.size() < 12)
     throw ModelError("FRATX1 needs M(3), INERT(5), K(12) and C(12)");

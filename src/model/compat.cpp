@@ -25,6 +25,8 @@ CompatProfile compat_profile(Fidelity fidelity, Program program) {
   } else {
     p.truck_dampers_c1_to_c5 = true;
     p.f5_roll_lever = F5RollLever::carbody_cg_height;
+    p.acc_column_all_over_g = true;
+    p.trailer_trig_kinematics = true;
   }
   return p;
 }

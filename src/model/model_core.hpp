@@ -22,6 +22,30 @@ struct LadingCore {
   double inv_m = 0.0, inv_inertia = 0.0;     // 1/MLAD, 1/INLAD
 };
 
+/// One FRATF1 highway trailer: tandem (body 4|6) and trailer body (5|7), springs 13-20
+/// (B) or 21-28 (A) of Table 5-4, and the hitch roll restraint (FRATF1.md §5, §6).
+struct TrailerCore {
+  double m_tandem = 0.0, m_body = 0.0;   // M(4), M(5), lb.s²/in
+  double i_tandem = 0.0;                 // INERT(6): tandem roll, in.lb.s²
+  double i_roll = 0.0, i_pitch = 0.0, i_yaw = 0.0;  // INERT(7..9): trailer roll, pitch, yaw
+  double vl1 = 0.0, vl2 = 0.0;   // VL1, VL2: hitch and tandem y on the flatcar, in
+  double vl3 = 0.0, vl4 = 0.0;   // VL3: trailer c.g. to tandem suspension, VL4: c.g. to hitch, in
+  double vh_half = 0.0;          // VH/2: trailer c.g. above its bottom, in
+  double vh1_half = 0.0;         // VH1/2: tandem c.g. above the flatcar top, in
+  double half_r5 = 0.0, half_r6 = 0.0;  // R(5)/2 tyres, R(6)/2 tandem/trailer attachments
+  elements::LinearSpringDamper hitch_z, hitch_x;        // 13, 14
+  elements::CompressionOnly tyre_left, tyre_right;      // 15, 17
+  elements::LinearSpringDamper tyre_x;                  // 16
+  elements::LinearSpringDamper susp_left, susp_right;   // 18, 20
+  elements::LinearSpringDamper susp_x;                  // 19
+  elements::LinearSpringDamper hitch_roll;              // XZKMOM, XZCMOM
+  // modal locations (0-based) of Table 5-8 / FRATF1.md §3
+  int loc_hitch_z = 0, loc_hitch_x = 4, loc_hitch_phi = 11;
+  int loc_tyre_left = 5, loc_tyre_right = 10, loc_tyre_x = 9;
+  int spring0 = 12;  // force index of F13 (B) or F21 (A)
+  int lading_first = 0, lading_count = 0;  // ladings carried (0-based model lading index)
+};
+
 struct ModelCore {
   std::array<elements::TruckParams, 2> truck;  // B (springs 1-6), A (7-12)
   double half_l = 0.0;     // L/2, in
@@ -46,6 +70,16 @@ struct ModelCore {
   bool slot_slip = false;       // CompatProfile::lading_modal_rate_slot_slip
   double g = 386.0;             // in/s²
   Excitation exc;
+
+  // FRATF1: flatcar with up to 4 modes and up to 2 trailers
+  bool fratf1 = false;
+  int n_modes = 1;
+  std::array<std::array<double, 46>, 4> coef{};  // coef[mode][loc]
+  std::array<double, 4> omega2_m{}, two_zeta_omega_m{};
+  double h_half = 0.0;                // H/2: flatcar c.g. to its top surface, in
+  std::array<TrailerCore, 2> trailer;
+  int n_trailers = 0;
+  bool trig = false;                  // CompatProfile::trailer_trig_kinematics
 };
 
 }  // namespace frate
