@@ -164,7 +164,8 @@ int cmd_sweep(const SweepArgs& a) {
     if (!a.quiet)
       std::cout << fmt::format("{} cases: {} ok, {} failed; wrote {}/study.csv, study.json{}\n", results.size(),
                                results.size() - static_cast<std::size_t>(failed), failed, a.out,
-                               plots.empty() ? std::string() : fmt::format(", {} plots (PNG + SVG)", plots.size()));
+                               plots.empty() ? std::string()
+                               : fmt::format(", {} plot{} (PNG + SVG)", plots.size(), plots.size() == 1 ? "" : "s"));
     return a.strict && failed > 0 ? numerical : ok;
   });
 }
