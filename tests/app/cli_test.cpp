@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
+#include "support/command.hpp"
 
 #include <array>
 #include <cstdio>
@@ -15,36 +15,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int status = -1;     // exit status, or -1 when killed by a signal
-  std::string output;  // stdout and stderr together
-};
+using frate::testing::Outcome;
+using frate::testing::frate;
+using frate::testing::slurp;
 
-Outcome frate(const std::string& args) {
-  const std::string cmd = std::string(FRATE_BINARY) + " " + args + " 2>&1";
-  Outcome o;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return o;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) o.output.append(buf.data(), n);
-  const int raw = pclose(p);
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return o;
-}
 
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("frate_cli_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 
 const std::string x1 = FRATE_SOURCE_DIR "/examples/fradx1.nml";

@@ -1,0 +1,42 @@
+#pragma once
+// Runs the frate command in tests: exit status and everything it printed.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace frate::testing {
+
+struct Outcome {
+  int status = -1;     // exit status, or -1 when killed by a signal
+  std::string output;  // stdout and stderr together
+};
+
+/// Runs `frate ARGS` (the binary this build made) through the shell.
+inline Outcome frate(const std::string& args) {
+  const std::string cmd = std::string(FRATE_BINARY) + " " + args + " 2>&1";
+  Outcome o;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return o;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) o.output.append(buf.data(), n);
+  const int raw = pclose(p);
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return o;
+}
+
+/// The whole file as text ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+}  // namespace frate::testing
