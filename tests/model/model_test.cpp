@@ -127,7 +127,10 @@ TEST(ModelBuild, RejectsDecksTheModelCannotUse) {
   in.vehic.mlad = {19.43, 0.0, 19.43, 0.0};
   EXPECT_THROW(build_model(in, documented), ModelError);
   in = testing::fratx1_example();
-  in.program = Program::FRATF1;
+  in.program = Program::FRATF1;  // a FRATX1-sized deck cannot make the FRATF1 model
+  EXPECT_THROW(build_model(in, documented), ModelError);
+  in = testing::fratx1_example();
+  in.modal.nmodes = 2;
   EXPECT_THROW(build_model(in, documented), ModelError);
 }
 
