@@ -1,5 +1,5 @@
-// FRATX1 cost: one derivative evaluation, one RK4 step, and the manual's whole 19 s
-// example (3800 steps at DELTAT = .005) without output. Target: the run under 2 ms.
+// FRATX1 and FRATF1 cost: one derivative evaluation, one RK4 step, and the manual's whole 19 s
+// example (3800 steps at DELTAT = .005) without output. Targets: FRATX1 under 2 ms, FRATF1 under 5 ms.
 
 #include <vector>
 
@@ -72,5 +72,40 @@ void BM_Fratx1WholeRun(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations() * 3800);
 }
 BENCHMARK(BM_Fratx1WholeRun)->Arg(0)->Arg(1)->ArgName("compat")->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+namespace {
+
+// FRATF1 (issue 5): the example's whole 19 s run, target under 5 ms.
+void BM_Fratf1WholeRun(benchmark::State& st) {
+  static const Input in = read_input(FRATE_SOURCE_DIR "/examples/fradf1.nml");
+  const Model m = build_model(in, compat_profile(fidelity_of(st), Program::FRATF1));
+  RunOptions o = default_run_options(in);
+  o.debug_frames = false;
+  o.store_from_s = 1e9;
+  for (auto _ : st) {
+    Results r = run(m, o);
+    benchmark::DoNotOptimize(r.steps);
+    if (r.steps != 3800) st.SkipWithError("the run did not take 3800 steps");
+  }
+  st.SetItemsProcessed(st.iterations() * 3800);
+}
+BENCHMARK(BM_Fratf1WholeRun)->Arg(0)->Arg(1)->ArgName("compat")->Unit(benchmark::kMillisecond);
+
+void BM_Fratf1Derivatives(benchmark::State& st) {
+  static const Input in = read_input(FRATE_SOURCE_DIR "/examples/fradf1.nml");
+  const Model m = build_model(in, compat_profile(fidelity_of(st), Program::FRATF1));
+  State s = static_equilibrium(m);
+  Workspace ws(m);
+  std::vector<double> dydt(m.n_state());
+  double t = 0.0;
+  for (auto _ : st) {
+    t += 1e-4;
+    derivatives(m, s.slip, t, s.y.data(), dydt.data(), ws);
+    benchmark::DoNotOptimize(dydt.data());
+  }
+}
+BENCHMARK(BM_Fratf1Derivatives)->Arg(0)->Arg(1)->ArgName("compat");
 
 }  // namespace

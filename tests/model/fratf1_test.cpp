@@ -1,6 +1,7 @@
 // FRATF1 (Section 5): the manual's printed numbers in compat mode, the static chain,
 // NMAS 3/5/7, the shared truck, and virtual-work consistency of the documented mode.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -172,6 +173,50 @@ TEST(ModelVirtualWork, The1981QuirksAreNotConservative) {
   CompatProfile x = compat_profile(Fidelity::documented, Program::FRATX1);
   x.lading_modal_force_on_lading_sign = true;
   EXPECT_GT(asymmetry(stiffness(build_model(testing::fratx1_example(), x))), 1e-3);
+}
+
+}  // namespace
+}  // namespace frate
+
+namespace frate {
+namespace {
+
+TEST(ModelFratf1, DifferenceBetweenTheModesOnTheExample) {
+  const Input in = read_input(f1_deck);
+  struct P {
+    double wheel_min = 1e30, wheel_max = 0, hitch_max = 0, roll_car = 0, roll_trailer = 0;
+  } p[2];
+  int i = 0;
+  for (const CompatProfile& cp : {f1_compat, f1_doc}) {
+    const Model m = build_model(in, cp);
+    const Results r = run(m, default_run_options(in));
+    ASSERT_FALSE(r.failure.has_value());
+    ASSERT_FALSE(r.history.empty());
+    for (const Frame& f : r.history) {
+      for (int k : {0, 2, 6, 8}) {
+        p[i].wheel_min = std::min(p[i].wheel_min, f.force[k]);
+        p[i].wheel_max = std::max(p[i].wheel_max, f.force[k]);
+      }
+      p[i].hitch_max = std::max({p[i].hitch_max, f.force[12], f.force[20]});
+      p[i].roll_car = std::max(p[i].roll_car, std::abs(f.y[Model::disp(m.dof.phi_c)]));
+      p[i].roll_trailer = std::max({p[i].roll_trailer, std::abs(f.y[Model::disp(m.dof.phi_body[0])]),
+                                    std::abs(f.y[Model::disp(m.dof.phi_body[1])])});
+    }
+    ++i;
+  }
+  std::printf("%-34s %12s %12s\n", "example fradf1, 9.5..19 s", "compat 1981", "documented");
+  std::printf("%-34s %12.0f %12.0f\n", "min wheel load, lb", p[0].wheel_min, p[1].wheel_min);
+  std::printf("%-34s %12.0f %12.0f\n", "max wheel load, lb", p[0].wheel_max, p[1].wheel_max);
+  std::printf("%-34s %12.0f %12.0f\n", "max hitch load F13/F21, lb", p[0].hitch_max, p[1].hitch_max);
+  std::printf("%-34s %12.5f %12.5f\n", "max |flatcar roll|, rad", p[0].roll_car, p[1].roll_car);
+  std::printf("%-34s %12.5f %12.5f\n", "max |trailer roll|, rad", p[0].roll_trailer, p[1].roll_trailer);
+  // the same car on the same track: the modes differ in detail, not in kind
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_GT(p[k].wheel_min, 0.0);
+    EXPECT_GT(p[k].roll_car, 0.0);
+  }
+  EXPECT_NEAR(p[1].roll_car / p[0].roll_car, 1.0, 0.5);
+  EXPECT_NEAR(p[1].wheel_max / p[0].wheel_max, 1.0, 0.3);
 }
 
 }  // namespace
