@@ -7,7 +7,11 @@
 // (VAR(2k-1), VAR(2k) in FORTRAN's 1-based numbering). FRATX1 DOF order:
 //   0 X1  1 X2  2 X3  3 Z1  4 Z2  5 Z3  6 PHI1  7 PHI2  8 PHI3  9 THETA  10 ALPHA  11 ETA1
 //   then per lading i = 1..4: ZL(i), XL(i), PHIL(i)  (12 + 3(i-1) + 0, 1, 2)
-// Truck B is body 1 (y = +L/2), truck A body 2, the carbody body 3.
+// FRATF1 (Table 5-1): the same 0..10, then 11 X4 12 X5 13 Z4 14 Z5 15 PHI4 16 PHI5
+//   17 THETAV 18 ALPHAV 19 X6 20 X7 21 Z6 22 Z7 23 PHI6 24 PHI7 25 THETAT 26 ALPHAT,
+//   27..30 ETA1..ETA4, then the ladings from 31 (1-2 in the B trailer, 3-4 in the A).
+// Truck B is body 1 (y = +L/2), truck A body 2, the carbody body 3. Use DofIndex, never
+// the numbers above.
 
 #include <array>
 #include <memory>
@@ -40,9 +44,10 @@ struct DofIndex {
   int pitch_body[2] = {-1, -1}, yaw_body[2] = {-1, -1};  // THETAV/ALPHAV, THETAT/ALPHAT
 };
 
-/// Force array index table: force[k] for k < n_springs is F(k+1) of Section 4.1;
-/// then per lading i (0-based) force[n_springs + 3i + {0, 1, 2}] = FLz, FLx, FLphi, the
-/// forces on the lading (lb, lb, in.lb), positive as the manual prints them.
+/// Force array index table: force[k] for k < n_springs is F(k+1) of Section 4.1 (FRATX1)
+/// or Tables 4-2/5-4 (FRATF1); then per lading i (0-based) force[n_springs + 3i + {0, 1, 2}]
+/// = FLz, FLx, FLphi, the forces on the lading (lb, lb, in.lb), positive as the manual prints
+/// them; FRATF1 then appends the hitch roll moments MHB, MHA (in.lb, never printed).
 struct Model {
   Program program = Program::FRATX1;
   CompatProfile compat;

@@ -11,6 +11,7 @@
 #include "frate/listing.hpp"
 #include "frate/run.hpp"
 #include "model/fixtures.hpp"
+#include "model/model_core.hpp"
 
 namespace frate {
 namespace {
@@ -179,6 +180,46 @@ TEST(EngineRun, StoresThePrintScheduleAndTheDebugWindow) {
   EXPECT_NEAR(r.history[1].t - r.history[0].t, 0.01, 1e-12);
   ASSERT_EQ(r.debug.size(), 3u);
   EXPECT_EQ(r.debug[0].t, 0.0);
+}
+
+}  // namespace
+}  // namespace frate
+
+namespace frate {
+namespace {
+
+TEST(EngineRocking, SideBearingContactAndCentrePlateLiftStayBounded) {
+  // a hard rock-and-roll input: roll resonance, 1.5 in crosslevel, hydraulic snubbers on
+  Input in = testing::fratx1_example();
+  in.excit.recsin = false;
+  in.excit.sinein = true;
+  in.excit.fq = 1.2;
+  in.excit.din = 1.5;
+  in.excit.phas = {0.0, 0.0, 180.0, 0.0, 0.0, 180.0};
+  in.vehic.chsb = in.vehic.chsa = 50.0;
+  in.contrl.stoptm = 6.0;
+  in.contrl.debug = false;
+  for (Fidelity fid : {Fidelity::documented, Fidelity::compat1981}) {
+    const Model m = build_model(in, compat_profile(fid, Program::FRATX1));
+    RunOptions o = default_run_options(in);
+    o.store_from_s = 0.0;
+    o.print_every_steps = 1;
+    const Results r = run(m, o);
+    ASSERT_FALSE(r.failure.has_value());
+    const double mcpl = m.core->truck[0].roll.mcpl;
+    bool contact = false, lifted = false;
+    for (const Frame& f : r.history) {
+      const double d6 = f.y[Model::disp(m.dof.phi_b)] - f.y[Model::disp(m.dof.phi_c)] -
+                        m.torsion_coef[0] * f.y[Model::disp(m.dof.eta)];
+      contact |= std::abs(d6) > in.vehic.gapb;
+      lifted |= std::abs(f.force[5]) >= mcpl * (1 - 1e-12);
+      EXPECT_LE(std::abs(f.force[5]), mcpl * (1 + 1e-12));
+      EXPECT_GE(f.force[3], 0.0);  // the centre plate never pulls
+      for (int k : {0, 2, 6, 8}) EXPECT_GE(f.force[k], 0.0);  // nor do the wheels
+    }
+    EXPECT_TRUE(contact) << fidelity_name(fid);
+    EXPECT_TRUE(lifted) << fidelity_name(fid);
+  }
 }
 
 }  // namespace
