@@ -79,7 +79,8 @@ double static_residual(const Model& m, const State& s);
 
 /// Mechanical energy of a state, in.lb: kinetic (including ½η̇²), elastic (springs at
 /// the committed slip memory, and ½ω²η²) and gravity (Σ m·g·z). Conserved by the
-/// documented model when every damper is zero and the snubbers do not slip.
+/// documented model of either program when every damper is zero and the snubbers do not
+/// slip (the FRATF1 trig kinematics of compat 1981 are not conservative).
 struct Energy {
   double kinetic = 0.0;
   double elastic = 0.0;

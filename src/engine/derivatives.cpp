@@ -2,6 +2,7 @@
 // (the elements) -> equations of motion. Reconstruction FRATX1.md §5-§7, §14.
 
 #include <cmath>
+#include <vector>
 
 #include "elements/truck.hpp"
 #include "engine/engine_detail.hpp"
@@ -224,11 +225,22 @@ void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t
 
 Energy energy(const Model& m, const State& s, double t) {
   const ModelCore& c = *m.core;
-  if (c.fratf1) throw ModelError("energy() covers the FRATX1 model only");
   const DofIndex& d = m.dof;
   const double* y = s.y.data();
   Energy e;
   for (int k = 0; k < m.n_dof; ++k) e.kinetic += 0.5 * m.mass[k] * y[2 * k] * y[2 * k];
+  if (c.fratf1) {
+    for (int b = 0; b < 2; ++b) e.gravity += c.truck[b].mass * c.g * y[2 * (b == 0 ? d.z_b : d.z_a) + 1];
+    e.gravity += c.m3 * c.g * y[2 * d.z_c + 1];
+    for (int j = 0; j < c.n_trailers; ++j)
+      e.gravity += c.g * (c.trailer[j].m_tandem * y[2 * d.z_tandem[j] + 1] + c.trailer[j].m_body * y[2 * d.z_body[j] + 1]);
+    for (int i = 0; i < c.n_lading; ++i) e.gravity += c.lading[i].m * c.g * y[2 * m.lading_z(i) + 1];
+    for (int md = 0; md < c.n_modes; ++md) e.elastic += 0.5 * c.omega2_m[md] * y[2 * (d.eta + md) + 1] * y[2 * (d.eta + md) + 1];
+    Workspace ws(m);
+    std::vector<double> dydt(m.n_state());
+    detail::derivatives_fratf1(m, s.slip, t, y, dydt.data(), ws, &e.elastic);
+    return e;
+  }
   const int tz[2] = {d.z_b, d.z_a};
   for (int b = 0; b < 2; ++b) e.gravity += c.truck[b].mass * c.g * y[2 * tz[b] + 1];
   e.gravity += c.m3 * c.g * y[2 * d.z_c + 1];

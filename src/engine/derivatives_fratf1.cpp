@@ -26,7 +26,7 @@ struct Pitch {
 }  // namespace
 
 void derivatives_fratf1(const Model& m, const std::array<SlipMemory, 2>& slip, double t,
-                        const double* y, double* dydt, Workspace& ws) {
+                        const double* y, double* dydt, Workspace& ws, double* elastic) {
   const ModelCore& c = *m.core;
   const DofIndex& d = m.dof;
   auto vel = [y](int k) { return y[2 * k]; };
@@ -76,6 +76,14 @@ void derivatives_fratf1(const Model& m, const std::array<SlipMemory, 2>& slip, d
     q.phid_cp = p3d + mzd[loc_p[b]];
   }
   truck_springs(m, slip, k, ws);
+  if (elastic)
+    for (int b = 0; b < 2; ++b)
+      *elastic += elements::truck_energy(c.truck[b], k[b], {slip[b].disr4, {slip[b].disr6, slip[b].side6}});
+  // every other spring: force and, when asked, its energy at the same deflection
+  auto spring = [elastic](const auto& e, double dd, double rate) {
+    if (elastic) *elastic += e.energy(dd);
+    return e.force(dd, rate);
+  };
 
   // trailers: springs 13-20 (B), 21-28 (A); force = K·(lower - upper) + C·rate
   Pitch car{std::sin(th), std::cos(th), th, c.trig};
@@ -119,23 +127,23 @@ void derivatives_fratf1(const Model& m, const std::array<SlipMemory, 2>& slip, d
     };
     double r1, r2;
     double a1 = car_z(tr.vl1, 0.0, tr.loc_hitch_z, r1), a2 = body_z(tr.vl4, 0.0, r2);
-    fj[0] = tr.hitch_z.force(a1 - a2, r1 - r2);  // F13
+    fj[0] = spring(tr.hitch_z, a1 - a2, r1 - r2);  // F13
     a1 = car_x(tr.vl1, tr.loc_hitch_x, r1);
     a2 = body_x(tr.vl4, r2);
-    fj[1] = tr.hitch_x.force(a1 - a2, r1 - r2);  // F14
+    fj[1] = spring(tr.hitch_x, a1 - a2, r1 - r2);  // F14
     a1 = car_z(tr.vl2, -tr.half_r5, tr.loc_tyre_left, r1);
-    fj[2] = tr.tyre_left.force(a1 - (z4 - tr.half_r5 * p4), r1 - (z4d - tr.half_r5 * p4d));  // F15
+    fj[2] = spring(tr.tyre_left, a1 - (z4 - tr.half_r5 * p4), r1 - (z4d - tr.half_r5 * p4d));  // F15
     a1 = car_x(tr.vl2, tr.loc_tyre_x, r1);
-    fj[3] = tr.tyre_x.force(a1 - x4, r1 - x4d);  // F16
+    fj[3] = spring(tr.tyre_x, a1 - x4, r1 - x4d);  // F16
     a1 = car_z(tr.vl2, tr.half_r5, tr.loc_tyre_right, r1);
-    fj[4] = tr.tyre_right.force(a1 - (z4 + tr.half_r5 * p4), r1 - (z4d + tr.half_r5 * p4d));  // F17
+    fj[4] = spring(tr.tyre_right, a1 - (z4 + tr.half_r5 * p4), r1 - (z4d + tr.half_r5 * p4d));  // F17
     a2 = body_z(-tr.vl3, -tr.half_r6, r2);
-    fj[5] = tr.susp_left.force((z4 - tr.half_r6 * p4) - a2, (z4d - tr.half_r6 * p4d) - r2);  // F18
+    fj[5] = spring(tr.susp_left, (z4 - tr.half_r6 * p4) - a2, (z4d - tr.half_r6 * p4d) - r2);  // F18
     a2 = body_x(-tr.vl3, r2);
-    fj[6] = tr.susp_x.force(x4 - a2, x4d - r2);  // F19
+    fj[6] = spring(tr.susp_x, x4 - a2, x4d - r2);  // F19
     a2 = body_z(-tr.vl3, tr.half_r6, r2);
-    fj[7] = tr.susp_right.force((z4 + tr.half_r6 * p4) - a2, (z4d + tr.half_r6 * p4d) - r2);  // F20
-    mh = tr.hitch_roll.force(p3 + mz[tr.loc_hitch_phi] - p5, p3d + mzd[tr.loc_hitch_phi] - p5d);
+    fj[7] = spring(tr.susp_right, (z4 + tr.half_r6 * p4) - a2, (z4d + tr.half_r6 * p4d) - r2);  // F20
+    mh = spring(tr.hitch_roll, p3 + mz[tr.loc_hitch_phi] - p5, p3d + mzd[tr.loc_hitch_phi] - p5d);
     // ladings in this trailer, referenced to the trailer c.g. (rigid: no modal terms)
     for (int i = tr.lading_first; i < tr.lading_first + tr.lading_count; ++i) {
       const LadingCore& l = c.lading[i];
@@ -144,9 +152,9 @@ void derivatives_fratf1(const Model& m, const std::array<SlipMemory, 2>& slip, d
       const double zc = z5 + body.dz(l.dlad, -l.hl) + l.rlad * p5;
       const double zcd = z5d + body.dz_rate(l.dlad, -l.hl) * tvd + l.rlad * p5d;
       const double xc = x5 - l.hl * p5 + l.dlad * av, xcd = x5d - l.hl * p5d + l.dlad * avd;
-      fl[0] = l.z.force(zc - dis(iz), zcd - vel(iz));
-      fl[1] = l.x.force(xc - dis(ix), xcd - vel(ix));
-      fl[2] = l.phi.force(p5 - dis(ip), p5d - vel(ip));
+      fl[0] = spring(l.z, zc - dis(iz), zcd - vel(iz));
+      fl[1] = spring(l.x, xc - dis(ix), xcd - vel(ix));
+      fl[2] = spring(l.phi, p5 - dis(ip), p5d - vel(ip));
     }
   }
   eom_fratf1(m, y, f, ws.hunt.data(), dydt);

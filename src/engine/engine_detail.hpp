@@ -16,9 +16,10 @@ void truck_springs(const Model& m, const std::array<SlipMemory, 2>& slip,
 /// Rail inputs and creep forces at t into ws (cached per t; zero in statics mode).
 void rail_inputs(const Model& m, double t, Workspace& ws);
 
-/// FRATF1: forces and equations of motion.
+/// FRATF1: forces and equations of motion. With `elastic` non-null, also adds the elastic
+/// energy of every spring (trucks, trailers, hitch roll, ladings) at the same deflections.
 void derivatives_fratf1(const Model& m, const std::array<SlipMemory, 2>& slip, double t,
-                        const double* y, double* dydt, Workspace& ws);
+                        const double* y, double* dydt, Workspace& ws, double* elastic = nullptr);
 void eom_fratf1(const Model& m, const double* y, const double* f, const double* hunt, double* dydt);
 
 }  // namespace frate::detail

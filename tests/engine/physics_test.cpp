@@ -2,6 +2,7 @@
 // dampers, dissipation with them, wheel lift, blow-up.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -220,6 +221,67 @@ TEST(EngineRocking, SideBearingContactAndCentrePlateLiftStayBounded) {
     EXPECT_TRUE(contact) << fidelity_name(fid);
     EXPECT_TRUE(lifted) << fidelity_name(fid);
   }
+}
+
+}  // namespace
+}  // namespace frate
+
+namespace frate {
+namespace {
+
+/// FRATF1 example, documented mode, no excitation, kicked from its static state; returns
+/// (largest |E - E0|, E0 - E_static, E_end - E0) over t_end.
+std::array<double, 3> fratf1_energy_run(bool dampers, double h, double t_end) {
+  Input in = read_input(FRATE_SOURCE_DIR "/examples/fradf1.nml");
+  in.excit.recsin = false;
+  in.contrl.deltat = h;
+  if (!dampers) {
+    std::fill(in.vehic.c.begin(), in.vehic.c.end(), 0.0);
+    in.vehic.ccp6 = in.vehic.ccp12 = in.vehic.clsb = in.vehic.clsa = 0.0;
+    in.vehic.klsb = in.vehic.klsa = 0.0;
+    in.vehic.xzcmom = in.vehic.xrcmom = 0.0;
+    in.vehic.clad.fill(0.0);
+    in.modal.zeta.fill(0.0);
+  }
+  const Model m = build_model(in, compat_profile(Fidelity::documented, Program::FRATF1));
+  State s = static_equilibrium(m);
+  const double e_static = energy(m, s).total();
+  s.y[Model::vel(m.dof.z_c)] = 0.5;
+  s.y[Model::vel(m.dof.phi_body[0])] = 0.01;
+  s.y[Model::vel(m.dof.pitch_body[1])] = 0.005;
+  s.y[Model::vel(m.dof.x_tandem[0])] = 0.3;
+  s.y[Model::vel(m.dof.eta + 1)] = 0.2;
+  const double e0 = energy(m, s).total();
+  Workspace ws(m);
+  Rk4 rk(m.n_state());
+  std::vector<double> k1(m.n_state());
+  auto sys = [&](double t, const double* y, double* d) { derivatives(m, s.slip, t, y, d, ws); };
+  double drift = 0.0, rise = 0.0, prev = e0;
+  const long n = std::lround(t_end / h);
+  for (long i = 0; i < n; ++i) {
+    rk.step(sys, i * h, s.y.data(), h);
+    derivatives(m, s.slip, (i + 1) * h, s.y.data(), k1.data(), ws);
+    s.slip = ws.slip_next;
+    const double e = energy(m, s).total();
+    drift = std::max(drift, std::abs(e - e0));
+    rise = std::max(rise, e - prev);
+    prev = e;
+  }
+  return {dampers ? rise : drift, e0 - e_static, prev - e0};
+}
+
+TEST(EngineEnergy, Fratf1ConservedWithoutDampers) {
+  const auto a = fratf1_energy_run(false, 0.002, 1.0);
+  const auto b = fratf1_energy_run(false, 0.001, 1.0);
+  EXPECT_GT(a[1], 1.0);
+  EXPECT_LT(a[0], 1e-3 * a[1]);
+  EXPECT_LT(b[0], a[0] / 8.0);
+}
+
+TEST(EngineEnergy, Fratf1DampersOnlyDissipate) {
+  const auto r = fratf1_energy_run(true, 0.001, 1.0);
+  EXPECT_LT(r[2], -0.5 * r[1]);   // most of the kick is gone after 1 s
+  EXPECT_LT(r[0], 1e-6 * r[1]);   // and the energy never rose on the way
 }
 
 }  // namespace
