@@ -36,7 +36,7 @@ struct CompatProfile {
   /// Lever of F5/F11 in the truck roll equation (FRATF1.md §5 "truck roll equation").
   F5RollLever f5_roll_lever = F5RollLever::spring5_point;
 
-  // torsion / modal bookkeeping
+  // torsion / modal bookkeeping (read by the FRATX1 model; FRATF1's modes need none of them)
   /// The modal deflections and rates in the spring kinematics are those of the state
   /// given to the previous derivative evaluation (FRATX1.md §14 item 1: 57 -> 80 of 81).
   bool modal_lag_in_kinematics = false;
