@@ -80,8 +80,8 @@ double f1_weight(const Model& m) {
 }
 
 TEST(ModelFratf1, DocumentedStaticsForNmas357) {
-  for (const std::string& deck : {f1_deck, std::string(FRATE_SOURCE_DIR "/tests/model/decks/fradf1_nmas5.nml"),
-                                 std::string(FRATE_SOURCE_DIR "/tests/model/decks/fradf1_nmas3.nml")}) {
+  for (const std::string& deck : {f1_deck, std::string(FRATE_SOURCE_DIR "/examples/fradf1_nmas5.nml"),
+                                 std::string(FRATE_SOURCE_DIR "/examples/fradf1_nmas3.nml")}) {
     const Input in = read_input(deck);
     const Model m = build_model(in, f1_doc);
     EXPECT_EQ(m.n_trailers, in.vehic.nmas == 7 ? 2 : in.vehic.nmas == 5 ? 1 : 0) << deck;
@@ -96,8 +96,8 @@ TEST(ModelFratf1, DocumentedStaticsForNmas357) {
 }
 
 TEST(ModelFratf1, EmptyFlatcarAndOneTrailerLoadTheTrucksAsTheyShould) {
-  const Model m3 = build_model(read_input(FRATE_SOURCE_DIR "/tests/model/decks/fradf1_nmas3.nml"), f1_doc);
-  const Model m5 = build_model(read_input(FRATE_SOURCE_DIR "/tests/model/decks/fradf1_nmas5.nml"), f1_doc);
+  const Model m3 = build_model(read_input(FRATE_SOURCE_DIR "/examples/fradf1_nmas3.nml"), f1_doc);
+  const Model m5 = build_model(read_input(FRATE_SOURCE_DIR "/examples/fradf1_nmas5.nml"), f1_doc);
   const State s3 = static_equilibrium(m3), s5 = static_equilibrium(m5);
   // empty: symmetric, each truck carries half the flatcar
   EXPECT_NEAR(s3.y[Model::disp(m3.dof.z_b)], s3.y[Model::disp(m3.dof.z_a)], 1e-6);

@@ -186,3 +186,39 @@ TEST(OutputDocs, EveryChannelIsDocumented) {
 }
 
 }  // namespace
+
+namespace {
+
+// FRATF1: flatcar and trailer points against the state, with the model's own tables
+TEST(OutputChannels, Fratf1PointsFollowTheStateAndTheModeShapes) {
+  frate::Input in = frate::read_input(FRATE_SOURCE_DIR "/examples/fradf1.nml", frate::Program::FRATF1);
+  in.contrl.startm = 0.2;
+  in.contrl.stoptm = 0.6;
+  in.contrl.iplot.assign(20, 1);
+  const frate::Model m = frate::build_model(in, frate::compat_profile(frate::Fidelity::documented, in.program));
+  frate::RunOptions opt = frate::default_run_options(in);
+  opt.print_every_steps = 4;
+  const frate::Results res = frate::run(m, opt);
+  ASSERT_FALSE(res.history.empty());
+  ASSERT_FALSE(res.failure.has_value());
+  const auto* centre_left = frate::find_channel(frate::Program::FRATF1, "7.3");
+  const auto* trailer_b_hitch = frate::find_channel(frate::Program::FRATF1, "9.1");
+  const auto* roll_body_a = frate::find_channel(frate::Program::FRATF1, "6.4");
+  const auto* lading3_x = frate::find_channel(frate::Program::FRATF1, "14.2");
+  ASSERT_TRUE(centre_left && trailer_b_hitch && roll_body_a && lading3_x);
+  double moved = 0.0;
+  for (const frate::Frame& f : res.history) {
+    auto d = [&](int k) { return f.y[frate::Model::disp(k)]; };
+    double modal = 0.0;
+    for (int mode = 0; mode < m.n_modes; ++mode) modal += in.modal.coef[24 + 46 * mode] * d(m.dof.eta + mode);
+    const double z = d(m.dof.z_c) - in.vehic.r[8] / 2.0 * d(m.dof.phi_c) + modal;
+    EXPECT_NEAR(centre_left->value(m, f), z, 1e-12);
+    EXPECT_NEAR(trailer_b_hitch->value(m, f), d(m.dof.z_body[0]) + in.vehic.or_[6] * d(m.dof.pitch_body[0]), 1e-12);
+    EXPECT_NEAR(roll_body_a->value(m, f), d(m.dof.phi_body[1]) * 180.0 / M_PI, 1e-9);
+    EXPECT_NEAR(lading3_x->value(m, f), d(m.lading_x(2)), 1e-12);
+    moved = std::max(moved, std::abs(modal));
+  }
+  EXPECT_GT(moved, 1e-3) << "the flexible modes must deflect the flatcar centre";
+}
+
+}  // namespace
