@@ -76,7 +76,12 @@ if(FRATE_BUILD_TESTS)
     add_test(NAME compare_fratx1_1981
       COMMAND ${CMAKE_COMMAND} -DFRATE=$<TARGET_FILE:frate> -DPROGRAM=FRATX1
         -DDECK=${CMAKE_SOURCE_DIR}/examples/fradx1.nml -DCOMPARE=${CMAKE_SOURCE_DIR}/../shared/tools/frate-compare
--DMIN_AGREE=187 -DOUT=${CMAKE_BINARY_DIR}/compare_fratx1.txt
+        -DMIN_AGREE=187 -DOUT=${CMAKE_BINARY_DIR}/compare_fratx1.txt
+        -P ${CMAKE_SOURCE_DIR}/tests/compare.cmake)
+    add_test(NAME compare_fratf1_1981
+      COMMAND ${CMAKE_COMMAND} -DFRATE=$<TARGET_FILE:frate> -DPROGRAM=FRATF1
+        -DDECK=${CMAKE_SOURCE_DIR}/examples/fradf1.nml -DCOMPARE=${CMAKE_SOURCE_DIR}/../shared/tools/frate-compare
+        -DMIN_AGREE=363 -DOUT=${CMAKE_BINARY_DIR}/compare_fratf1.txt
         -P ${CMAKE_SOURCE_DIR}/tests/compare.cmake)
   endif()
 endif()
