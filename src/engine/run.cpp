@@ -43,8 +43,10 @@ void fill(Frame& f, double t, const std::vector<double>& y, const std::vector<do
 int blown_entry(const std::vector<double>& y, const std::vector<double>& ydot, double limit) {
   // one branch-free pass (NaN fails every comparison), then locate only when needed
   bool bad = false;
-  for (std::size_t i = 0; i < y.size(); ++i)
-    bad |= !(std::abs(y[i]) <= limit) | !(std::abs(ydot[i]) <= 1e300);
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    bad |= !(std::abs(y[i]) <= limit);
+    bad |= !(std::abs(ydot[i]) <= 1e300);
+  }
   if (!bad) return -1;
   for (std::size_t i = 0; i < y.size(); ++i)
     if (!(std::abs(y[i]) <= limit) || !(std::abs(ydot[i]) <= 1e300)) return static_cast<int>(i);
