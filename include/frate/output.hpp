@@ -22,7 +22,8 @@ struct Model;
 /// frate reads it as NPRINT = IPRINT * IFQ, with IFQ = min(int(16/FQ), 10) and at
 /// least 1: about 12 points per excitation cycle at IPRINT = 1 and DELTAT = .005,
 /// never more than 10 steps apart. Frames are stored every NPRINT steps from
-/// STARTM to STOPTM, both included. See docs/outputs.md.
+/// STARTM to STOPTM, both included. FREQ is FQ, except for a PULSE without a
+/// periodic input or HUNT, where it is the pulse's SPEED/PL. See docs/outputs.md.
 int frequency_print_factor(const Input& input);  // IFQ
 int print_interval_steps(const Input& input);    // NPRINT
 

@@ -70,13 +70,15 @@ void render(const PlotSpec& spec, const char* device, const std::string& file) {
   pls.col0(15);  // black axes on the white page
   pls.scol0(15, 0, 0, 0);
   pls.adv(0);
-  pls.vpor(0.09, 0.97, 0.10, 0.76);
+  pls.vpor(0.10, 0.97, 0.10, 0.76);
   pls.wind(xmin, xmax, ymin, ymax);
   pls.col0(15);
   pls.box("bcnstg", 0.0, 0, "bcnstvg", 0.0, 0);
   pls.lab(spec.x_label.c_str(), spec.y_label.c_str(), "");
-  pls.schr(0.0, 1.2);
-  pls.mtex("t", 6.2, 0.5, 0.5, spec.title.c_str());
+  // a long title gets smaller letters rather than running off the page
+  const double title_scale = std::min(1.2, 1.2 * 56.0 / std::max<double>(56.0, spec.title.size()));
+  pls.schr(0.0, title_scale);
+  pls.mtex("t", 6.2 * 1.2 / title_scale, 0.5, 0.5, spec.title.c_str());
   pls.schr(0.0, 1.0);
 
   // four distinguishable colours, as the four plot symbols of the listing

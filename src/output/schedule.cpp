@@ -7,8 +7,17 @@
 
 namespace frate {
 
+// the excitation frequency the schedule follows: FQ for the periodic inputs and
+// HUNT; for a PULSE alone, the pulse's own 1-cos frequency SPEED/PL (ft/s over ft)
+double excitation_frequency(const Input& input) {
+  const Excit& e = input.excit;
+  const bool periodic = e.sinein || e.recsin || e.hunt;
+  if (!periodic && e.pulse && e.pl > 0.0) return e.speed / e.pl;
+  return e.fq;
+}
+
 int frequency_print_factor(const Input& input) {
-  const double fq = input.excit.fq;
+  const double fq = excitation_frequency(input);
   if (!(fq > 0.0)) return 10;
   return std::clamp(static_cast<int>(16.0 / fq), 1, 10);
 }

@@ -222,3 +222,22 @@ TEST(OutputChannels, Fratf1PointsFollowTheStateAndTheModeShapes) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(OutputSchedule, PulseFollowsItsOwnFrequency) {
+  frate::Input in = frate::read_input(FRATE_SOURCE_DIR "/examples/fradx1.nml", frate::Program::FRATX1);
+  EXPECT_EQ(frate::print_interval_steps(in), 20);  // IPRINT 2 x IFQ 10 (16/.297 = 53.9 -> 10)
+  in.excit.fq = 4.0;
+  EXPECT_EQ(frate::print_interval_steps(in), 8);   // 16/4 = 4
+  in.excit.recsin = in.excit.sinein = false;
+  in.excit.pulse = true;
+  in.excit.speed = 70.0;
+  in.excit.pl = 20.0;                              // 3.5 Hz: int(16/3.5) = 4
+  in.excit.fq = 0.1;                               // FQ means nothing for a pulse
+  EXPECT_EQ(frate::print_interval_steps(in), 8);
+  in.contrl.iprint = 0;                            // taken as 1
+  EXPECT_EQ(frate::print_interval_steps(in), 4);
+}
+
+}  // namespace
