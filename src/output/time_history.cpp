@@ -63,8 +63,14 @@ nlohmann::json summary_json(const Input& input, const CompatProfile& profile,
   j["fidelity"] = std::string(fidelity_name(profile.fidelity));
   j["run"] = {{"runo", input.contrl.runo},     {"startm_s", input.contrl.startm},
               {"deltat_s", input.contrl.deltat}, {"stoptm_s", input.contrl.stoptm},
-              {"iprint", input.contrl.iprint},  {"steps", results.steps},
-              {"stored_frames", th.t.size()}};
+              {"iprint", input.contrl.iprint},  {"nprint", print_interval_steps(input)},
+              {"steps", results.steps},         {"stored_frames", th.t.size()}};
+  const Excit& e = input.excit;
+  j["excitation"] = {{"sinein", e.sinein}, {"recsin", e.recsin}, {"pulse", e.pulse},
+                     {"hunt", e.hunt},     {"fq_hz", e.fq},       {"fqdot_hz_per_s", e.fqdot},
+                     {"beta_oct_per_min", e.beta}, {"din_in", e.din}, {"vin_in_per_s", e.vin},
+                     {"gin_g", e.gin},     {"amp", e.amp},        {"phas_deg", e.phas},
+                     {"ndecay", e.ndecay}};
   json defl = json::object();
   for (const InitialDeflection& d : results.initial_deflections) defl[d.name] = d.value;
   j["initial_deflections"] = defl;
