@@ -14,6 +14,15 @@ namespace frate {
 
 namespace {
 
+/// FRATX1's DOF layout (model.hpp): build_model never changes it, so the FRATX1 code
+/// indexes the state by these constants instead of reading m.dof at every evaluation.
+constexpr DofIndex fx{};
+/// The lading DOFs and forces of FRATX1: lading i's z, x, φ are DOF 12 + 3i + {0, 1, 2}
+/// and force 12 + 3i + {0, 1, 2} (after the 12 truck springs).
+constexpr int lading_dof(int i) { return fx.lading + 3 * i; }
+constexpr int fx_springs = 12;
+constexpr int lading_force(int i) { return fx_springs + 3 * i; }
+
 /// What every spring sees: the two trucks' attachment motions and each lading's
 /// relative deflection (carbody point - lading), z/x/φ and rates.
 struct Kinematics {
@@ -29,10 +38,9 @@ struct Kinematics {
 ///   lading i       z = Z3 + RLAD·φ3 + DLAD·θ + COEF(8+i)·η*
 ///                  x = X3 - HL·φ3 + DLAD·α + COEF(14+i)·η*,  φ = φ3 + COEF(2+i)·η*
 /// η* = η, or the lagged modal state when the compat switch asks (ek, ekd).
-void kinematics(const Model& m, const double* y, const double* zi, const double* zid, double ek,
-                double ekd, Kinematics& out) {
-  const ModelCore& c = *m.core;
-  const DofIndex& d = m.dof;
+inline void kinematics(const ModelCore& c, const double* y, const double* zi, const double* zid,
+                       double ek, double ekd, Kinematics& out) {
+  constexpr const DofIndex& d = fx;
   auto vel = [y](int k) { return y[2 * k]; };
   auto dis = [y](int k) { return y[2 * k + 1]; };
   const double x3 = dis(d.x_c), z3 = dis(d.z_c), p3 = dis(d.phi_c), th = dis(d.theta), al = dis(d.alpha);
@@ -62,7 +70,7 @@ void kinematics(const Model& m, const double* y, const double* zi, const double*
   }
   for (int i = 0; i < c.n_lading; ++i) {
     const LadingCore& l = c.lading[i];
-    const int iz = m.lading_z(i), ix = m.lading_x(i), ip = m.lading_phi(i);
+    const int iz = lading_dof(i), ix = iz + 1, ip = iz + 2;
     double zcd = z3d + l.rlad * p3d + l.dlad * thd;
     double xcd = x3d - l.hl * p3d + l.dlad * ald;
     if (c.slot_slip) {
@@ -80,7 +88,64 @@ void kinematics(const Model& m, const double* y, const double* zi, const double*
   }
 }
 
-elements::TruckMemory truck_memory(const SlipMemory& s) { return {s.disr4, {s.disr6, s.side6}}; }
+/// The FRATX1 equations of motion from the force table (model.hpp), in dydt.
+inline void eom_fratx1(const ModelCore& c, const double* y, const double* f, const double* hunt,
+                       double* dydt) {
+  constexpr const DofIndex& d = fx;
+  const double g = c.g;
+  const int n = lading_dof(c.n_lading);  // n_dof
+  // kinematic rows: d(disp)/dt = vel
+  for (int k = 0; k < n; ++k) dydt[2 * k + 1] = y[2 * k];
+
+  // trucks
+  const int tx[2] = {d.x_b, d.x_a}, tz[2] = {d.z_b, d.z_a}, tp[2] = {d.phi_b, d.phi_a};
+  for (int b = 0; b < 2; ++b) {
+    const elements::TruckParams& p = c.truck[b];
+    double gx, gz, gp;
+    elements::truck_generalized(p, f + 6 * b, gx, gz, gp);
+    dydt[2 * tx[b]] = (gx + hunt[b]) * c.inv_truck_mass[b];
+    dydt[2 * tz[b]] = gz * c.inv_truck_mass[b] - g;
+    dydt[2 * tp[b]] = gp * c.inv_truck_inertia[b];
+  }
+
+  // carbody: F4, F5, F6 of each truck act on it at the centre plates (y = ±L/2)
+  const double f4 = f[3], f5 = f[4], f6 = f[5], f10 = f[9], f11 = f[10], f12 = f[11];
+  double fx_ = f5 + f11, fz = f4 + f10;
+  double mphi = f6 + f12 + c.cp_lever * (f5 + f11);
+  double mtheta = c.half_l * (f4 - f10);
+  double malpha = c.half_l * (f5 - f11);
+  double q = c.c_z[0] * f4 + c.c_z[1] * f10 + c.c_x_force[0] * f5 + c.c_x_force[1] * f11 +
+             c.c_phi[0] * f6 + c.c_phi[1] * f12;
+  double q_lad = 0.0;
+  // ladings: the forces on the lading, and their reactions on the carbody
+  for (int i = 0; i < c.n_lading; ++i) {
+    const LadingCore& l = c.lading[i];
+    const double* fl = f + lading_force(i);  // z, x, phi
+    fx_ -= fl[1];
+    fz -= fl[0];
+    mphi += l.hl * fl[1] - l.rlad * fl[0] - fl[2];
+    mtheta -= l.dlad * fl[0];
+    malpha -= l.dlad * fl[1];
+    q_lad += l.c_z * fl[0] + l.c_x * fl[1] + l.c_phi * fl[2];
+    const int k = lading_dof(i);
+    dydt[2 * k] = fl[0] * l.inv_m - g;
+    dydt[2 * (k + 1)] = fl[1] * l.inv_m;
+    dydt[2 * (k + 2)] = fl[2] * l.inv_inertia;
+  }
+  dydt[2 * d.x_c] = fx_ * c.inv_m3;
+  dydt[2 * d.z_c] = fz * c.inv_m3 - g;
+  dydt[2 * d.phi_c] = mphi * c.inv_i3;
+  dydt[2 * d.theta] = mtheta * c.inv_i4;
+  dydt[2 * d.alpha] = malpha * c.inv_i5;
+  // torsion mode, unit modal mass: η̈ = Q - 2ζωη̇ - ω²η
+  if (c.has_mode) {
+    q += c.lading_q_sign * q_lad;
+    dydt[2 * d.eta] = q - c.two_zeta_omega * y[2 * d.eta] - c.omega2 * y[2 * d.eta + 1];
+  } else {
+    dydt[2 * d.eta] = 0.0;
+    dydt[2 * d.eta + 1] = 0.0;
+  }
+}
 
 }  // namespace
 
@@ -100,24 +165,6 @@ void rail_inputs(const Model& m, double t, Workspace& ws) {
   }
 }
 
-void truck_springs(const Model& m, const std::array<SlipMemory, 2>& slip,
-                   const elements::TruckKinematics (&k)[2], Workspace& ws) {
-  const ModelCore& c = *m.core;
-  for (int b = 0; b < 2; ++b) {
-    elements::TruckMemory mem = truck_memory(slip[b]);
-    if (ws.statics) {  // sliders unloaded: the zero-force deflection follows the state
-      const elements::TruckKinematics& tk = k[b];
-      mem.disr4 = tk.z - tk.z_cp;
-      const double d6 = tk.phi - tk.phi_cp;
-      const double gap = c.truck[b].roll.gap;
-      if (std::abs(d6) > gap) mem.roll = {d6 - gap * elements::sign_of(d6), d6 > 0 ? 1 : -1};
-    }
-    const elements::TruckForces tf = elements::truck_forces(c.truck[b], k[b], mem);
-    for (int j = 0; j < 6; ++j) ws.force[6 * b + j] = tf.f[j];
-    ws.slip_next[b] = {tf.next.disr4, tf.next.roll.disr, tf.next.roll.side};
-  }
-}
-
 }  // namespace detail
 
 void derivatives_from_forces(const Model& m, const double* y, const double* f,
@@ -127,59 +174,7 @@ void derivatives_from_forces(const Model& m, const double* y, const double* f,
     detail::eom_fratf1(m, y, f, hunt, dydt);
     return;
   }
-  const DofIndex& d = m.dof;
-  const double g = c.g;
-  const int n = m.n_dof;
-  // kinematic rows: d(disp)/dt = vel
-  for (int k = 0; k < n; ++k) dydt[2 * k + 1] = y[2 * k];
-
-  // trucks
-  const int tx[2] = {d.x_b, d.x_a}, tz[2] = {d.z_b, d.z_a}, tp[2] = {d.phi_b, d.phi_a};
-  for (int b = 0; b < 2; ++b) {
-    const elements::TruckParams& p = c.truck[b];
-    double gx, gz, gp;
-    elements::truck_generalized(p, f + 6 * b, gx, gz, gp);
-    dydt[2 * tx[b]] = (gx + hunt[b]) * c.inv_truck_mass[b];
-    dydt[2 * tz[b]] = gz * c.inv_truck_mass[b] - g;
-    dydt[2 * tp[b]] = gp * c.inv_truck_inertia[b];
-  }
-
-  // carbody: F4, F5, F6 of each truck act on it at the centre plates (y = ±L/2)
-  const double f4 = f[3], f5 = f[4], f6 = f[5], f10 = f[9], f11 = f[10], f12 = f[11];
-  double fx = f5 + f11, fz = f4 + f10;
-  double mphi = f6 + f12 + c.cp_lever * (f5 + f11);
-  double mtheta = c.half_l * (f4 - f10);
-  double malpha = c.half_l * (f5 - f11);
-  double q = c.c_z[0] * f4 + c.c_z[1] * f10 + c.c_x_force[0] * f5 + c.c_x_force[1] * f11 +
-             c.c_phi[0] * f6 + c.c_phi[1] * f12;
-  double q_lad = 0.0;
-  // ladings: the forces on the lading, and their reactions on the carbody
-  for (int i = 0; i < c.n_lading; ++i) {
-    const LadingCore& l = c.lading[i];
-    const double* fl = f + m.lading_force(i);  // z, x, phi
-    fx -= fl[1];
-    fz -= fl[0];
-    mphi += l.hl * fl[1] - l.rlad * fl[0] - fl[2];
-    mtheta -= l.dlad * fl[0];
-    malpha -= l.dlad * fl[1];
-    q_lad += l.c_z * fl[0] + l.c_x * fl[1] + l.c_phi * fl[2];
-    dydt[2 * m.lading_z(i)] = fl[0] * l.inv_m - g;
-    dydt[2 * m.lading_x(i)] = fl[1] * l.inv_m;
-    dydt[2 * m.lading_phi(i)] = fl[2] * l.inv_inertia;
-  }
-  dydt[2 * d.x_c] = fx * c.inv_m3;
-  dydt[2 * d.z_c] = fz * c.inv_m3 - g;
-  dydt[2 * d.phi_c] = mphi * c.inv_i3;
-  dydt[2 * d.theta] = mtheta * c.inv_i4;
-  dydt[2 * d.alpha] = malpha * c.inv_i5;
-  // torsion mode, unit modal mass: η̈ = Q - 2ζωη̇ - ω²η
-  if (c.has_mode) {
-    q += c.lading_q_sign * q_lad;
-    dydt[2 * d.eta] = q - c.two_zeta_omega * y[2 * d.eta] - c.omega2 * y[2 * d.eta + 1];
-  } else {
-    dydt[2 * d.eta] = 0.0;
-    dydt[2 * d.eta + 1] = 0.0;
-  }
+  eom_fratx1(c, y, f, hunt, dydt);
 }
 
 void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t,
@@ -189,7 +184,7 @@ void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t
     detail::derivatives_fratf1(m, slip, t, y, dydt, ws);
     return;
   }
-  const DofIndex& d = m.dof;
+  constexpr const DofIndex& d = fx;
 
   // rail inputs and creep forces: a function of t only
   detail::rail_inputs(m, t, ws);
@@ -206,21 +201,21 @@ void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t
   if (!c.has_mode) ek = ekd = 0.0;
 
   Kinematics k;
-  kinematics(m, y, ws.zi.data(), ws.zid.data(), ek, ekd, k);
+  kinematics(c, y, ws.zi.data(), ws.zid.data(), ek, ekd, k);
 
   // trucks: springs 1-6 and 7-12
-  detail::truck_springs(m, slip, k.truck, ws);
+  detail::truck_springs(c, slip, k.truck, ws);
 
   // ladings: springs at the lading c.g., forces on the lading
   for (int i = 0; i < c.n_lading; ++i) {
     const LadingCore& l = c.lading[i];
-    double* fl = ws.force.data() + m.lading_force(i);
+    double* fl = ws.force.data() + lading_force(i);
     fl[0] = l.z.force(k.lad_d[i][0], k.lad_dd[i][0]);
     fl[1] = l.x.force(k.lad_d[i][1], k.lad_dd[i][1]);
     fl[2] = l.phi.force(k.lad_d[i][2], k.lad_dd[i][2]);
   }
 
-  derivatives_from_forces(m, y, ws.force.data(), ws.hunt.data(), dydt);
+  eom_fratx1(c, y, ws.force.data(), ws.hunt.data(), dydt);
 }
 
 Energy energy(const Model& m, const State& s, double t) {
@@ -249,8 +244,8 @@ Energy energy(const Model& m, const State& s, double t) {
   std::array<double, 6> zi{}, zid{}, hunt{};
   c.exc.evaluate(t, zi.data(), zid.data(), hunt.data());
   Kinematics k;
-  kinematics(m, y, zi.data(), zid.data(), y[2 * d.eta + 1], y[2 * d.eta], k);
-  for (int b = 0; b < 2; ++b) e.elastic += elements::truck_energy(c.truck[b], k.truck[b], truck_memory(s.slip[b]));
+  kinematics(c, y, zi.data(), zid.data(), y[2 * d.eta + 1], y[2 * d.eta], k);
+  for (int b = 0; b < 2; ++b) e.elastic += elements::truck_energy(c.truck[b], k.truck[b], detail::truck_memory(s.slip[b]));
   for (int i = 0; i < c.n_lading; ++i) {
     const LadingCore& l = c.lading[i];
     e.elastic += l.z.energy(k.lad_d[i][0]) + l.x.energy(k.lad_d[i][1]) + l.phi.energy(k.lad_d[i][2]);

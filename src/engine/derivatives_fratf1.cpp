@@ -75,7 +75,7 @@ void derivatives_fratf1(const Model& m, const std::array<SlipMemory, 2>& slip, d
     q.phi_cp = p3 + mz[loc_p[b]];
     q.phid_cp = p3d + mzd[loc_p[b]];
   }
-  truck_springs(m, slip, k, ws);
+  truck_springs(*m.core, slip, k, ws);
   if (elastic)
     for (int b = 0; b < 2; ++b)
       *elastic += elements::truck_energy(c.truck[b], k[b], {slip[b].disr4, {slip[b].disr6, slip[b].side6}});

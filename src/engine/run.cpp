@@ -41,13 +41,17 @@ void fill(Frame& f, double t, const std::vector<double>& y, const std::vector<do
 
 /// Index of the first non-finite or unbounded entry of y or ydot, or -1.
 int blown_entry(const std::vector<double>& y, const std::vector<double>& ydot, double limit) {
-  // one branch-free pass (NaN fails every comparison), then locate only when needed
-  bool bad = false;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    bad |= !(std::abs(y[i]) <= limit);
-    bad |= !(std::abs(ydot[i]) <= 1e300);
+  // one branch-free pass (NaN fails every comparison), then locate only when needed; the
+  // flag is a double, not a bool, so that the compiler vectorizes the pass
+  const double* a = y.data();
+  const double* b = ydot.data();
+  const std::size_t n = y.size();
+  double bad = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    bad = std::abs(a[i]) <= limit ? bad : 1.0;
+    bad = std::abs(b[i]) <= 1e300 ? bad : 1.0;
   }
-  if (!bad) return -1;
+  if (bad == 0.0) return -1;
   for (std::size_t i = 0; i < y.size(); ++i)
     if (!(std::abs(y[i]) <= limit) || !(std::abs(ydot[i]) <= 1e300)) return static_cast<int>(i);
   return -1;
