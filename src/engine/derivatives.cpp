@@ -38,8 +38,10 @@ struct Kinematics {
 ///   lading i       z = Z3 + RLAD·φ3 + DLAD·θ + COEF(8+i)·η*
 ///                  x = X3 - HL·φ3 + DLAD·α + COEF(14+i)·η*,  φ = φ3 + COEF(2+i)·η*
 /// η* = η, or the lagged modal state when the compat switch asks (ek, ekd).
-inline void kinematics(const ModelCore& c, const double* y, const double* zi, const double* zid,
-                       double ek, double ekd, Kinematics& out) {
+/// Always inlined (it has two callers): in derivatives() the Kinematics then stays local.
+[[gnu::always_inline]] inline void kinematics(const ModelCore& c, const double* y, const double* zi,
+                                              const double* zid, double ek, double ekd,
+                                              Kinematics& out) {
   constexpr const DofIndex& d = fx;
   auto vel = [y](int k) { return y[2 * k]; };
   auto dis = [y](int k) { return y[2 * k + 1]; };

@@ -1,7 +1,9 @@
 // The run loop: statics, then fixed-step RK4 to STOPTM. Storage for every frame is
 // allocated before the loop; the loop itself allocates nothing and writes nothing.
 
+#include <array>
 #include <cmath>
+#include <iterator>
 #include <vector>
 
 #include <fmt/format.h>
@@ -105,7 +107,10 @@ Results run(const Model& m, const RunOptions& o) {
   Rk4 rk4(n);
   std::vector<double>& y = s.y;
   std::vector<double> k1(n, 0.0);
-  std::vector<double> prev_force(m.n_force, 0.0);
+  // the separating springs of this model, and their forces at the last accepted state
+  int n_sep = 0;
+  while (n_sep < std::ssize(separating_springs) && separating_springs[n_sep] < m.n_springs) ++n_sep;
+  std::array<double, std::size(separating_springs)> prev_force{};
   const int eta = m.dof.eta;
   ws.eta_lag[0] = y[2 * eta + 1];  // the lag starts from the static modal state
   ws.etad_lag[0] = y[2 * eta];
@@ -122,9 +127,10 @@ Results run(const Model& m, const RunOptions& o) {
     derivatives_from_forces(m, y.data(), ws.force.data(), ws.hunt.data(), k1.data());
   }
   auto store = [&](long step, double t) {
-    if (step % every == 0 && in_window(t, o.store_from_s, o.store_to_s) && i_hist < n_hist)
+    // cheapest test first: a run that stores nothing skips the division and the windows
+    if (i_hist < n_hist && step % every == 0 && in_window(t, o.store_from_s, o.store_to_s))
       fill(res.history[i_hist++], t, y, k1, ws);
-    if (o.debug_frames && in_window(t, o.debug_from_s, o.debug_to_s) && i_dbg < n_dbg)
+    if (i_dbg < n_dbg && in_window(t, o.debug_from_s, o.debug_to_s))
       fill(res.debug[i_dbg++], t, y, k1, ws);
   };
   auto check = [&](double t) {
@@ -140,7 +146,7 @@ Results run(const Model& m, const RunOptions& o) {
     return true;
   };
   store(0, 0.0);
-  std::copy(ws.force.begin(), ws.force.end(), prev_force.begin());
+  for (int j = 0; j < n_sep; ++j) prev_force[j] = ws.force[separating_springs[j]];
 
   auto sys = [&](double t, const double* yy, double* dd) { derivatives(m, s.slip, t, yy, dd, ws); };
   if (!check(0.0)) {
@@ -153,13 +159,13 @@ Results run(const Model& m, const RunOptions& o) {
       // the evaluation at the accepted state: printed forces, and k1 of the next step
       derivatives(m, s.slip, t, y.data(), k1.data(), ws);
       s.slip = ws.slip_next;  // commit the slip memory
-      for (int k : separating_springs) {
-        if (k >= m.n_springs) break;
-        if (prev_force[k] > 0.0 && ws.force[k] == 0.0 &&
-            static_cast<int>(res.separations.size()) < max_separations)
+      for (int j = 0; j < n_sep; ++j) {
+        const int k = separating_springs[j];
+        const double f = ws.force[k];
+        if (prev_force[j] > 0.0 && f == 0.0 && static_cast<int>(res.separations.size()) < max_separations)
           res.separations.push_back({k + 1, t});
+        prev_force[j] = f;
       }
-      std::copy(ws.force.begin(), ws.force.end(), prev_force.begin());
       if (check(t)) break;
       store(step, t);
     }
