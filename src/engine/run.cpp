@@ -156,8 +156,10 @@ Results run(const Model& m, const RunOptions& o) {
       rk4.step_from(sys, t0, y.data(), h, k1.data());
       s.t = t;
       res.steps = step;
-      // the evaluation at the accepted state: printed forces, and k1 of the next step
-      derivatives(m, s.slip, t, y.data(), k1.data(), ws);
+      // the evaluation at the accepted state: printed forces, and k1 of the next step. It is
+      // taken at t0 + h, the time of the stepper's last stage, which can differ from
+      // step·h in the last bit: so the rail inputs of that stage are reused, not recomputed.
+      derivatives(m, s.slip, t0 + h, y.data(), k1.data(), ws);
       s.slip = ws.slip_next;  // commit the slip memory
       for (int j = 0; j < n_sep; ++j) {
         const int k = separating_springs[j];
