@@ -99,23 +99,12 @@ inline void eom_fratx1(const ModelCore& c, const double* y, const double* f, con
   // kinematic rows: d(disp)/dt = vel
   for (int k = 0; k < n; ++k) dydt[2 * k + 1] = y[2 * k];
 
-  // trucks
-  const int tx[2] = {d.x_b, d.x_a}, tz[2] = {d.z_b, d.z_a}, tp[2] = {d.phi_b, d.phi_a};
-  for (int b = 0; b < 2; ++b) {
-    const elements::TruckParams& p = c.truck[b];
-    double gx, gz, gp;
-    elements::truck_generalized(p, f + 6 * b, gx, gz, gp);
-    dydt[2 * tx[b]] = (gx + hunt[b]) * c.inv_truck_mass[b];
-    dydt[2 * tz[b]] = gz * c.inv_truck_mass[b] - g;
-    dydt[2 * tp[b]] = gp * c.inv_truck_inertia[b];
-  }
+  detail::truck_eom(c, d, f, hunt, dydt);
 
   // carbody: F4, F5, F6 of each truck act on it at the centre plates (y = ±L/2)
   const double f4 = f[3], f5 = f[4], f6 = f[5], f10 = f[9], f11 = f[10], f12 = f[11];
-  double fx_ = f5 + f11, fz = f4 + f10;
-  double mphi = f6 + f12 + c.cp_lever * (f5 + f11);
-  double mtheta = c.half_l * (f4 - f10);
-  double malpha = c.half_l * (f5 - f11);
+  const detail::CentrePlateLoads cp = detail::centre_plate_loads(c, f);
+  double fx_ = cp.fx, fz = cp.fz, mphi = cp.mphi, mtheta = cp.mtheta, malpha = cp.malpha;
   double q = c.c_z[0] * f4 + c.c_z[1] * f10 + c.c_x_force[0] * f5 + c.c_x_force[1] * f11 +
              c.c_phi[0] * f6 + c.c_phi[1] * f12;
   double q_lad = 0.0;

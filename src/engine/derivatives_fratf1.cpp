@@ -166,22 +166,12 @@ void eom_fratf1(const Model& m, const double* y, const double* f, const double* 
   const double g = c.g;
   for (int k = 0; k < m.n_dof; ++k) dydt[2 * k + 1] = y[2 * k];
 
-  // trucks
-  const int tx[2] = {d.x_b, d.x_a}, tz[2] = {d.z_b, d.z_a}, tp[2] = {d.phi_b, d.phi_a};
-  for (int b = 0; b < 2; ++b) {
-    double gx, gz, gp;
-    elements::truck_generalized(c.truck[b], f + 6 * b, gx, gz, gp);
-    dydt[2 * tx[b]] = (gx + hunt[b]) * c.inv_truck_mass[b];
-    dydt[2 * tz[b]] = gz * c.inv_truck_mass[b] - g;
-    dydt[2 * tp[b]] = gp * c.inv_truck_inertia[b];
-  }
+  truck_eom(c, d, f, hunt, dydt);
 
   // flatcar: the trucks' F4, F5, F6 at the centre plates (linear levers)
   const double f4 = f[3], f5 = f[4], f6 = f[5], f10 = f[9], f11 = f[10], f12 = f[11];
-  double fx = f5 + f11, fz = f4 + f10;
-  double mphi = f6 + f12 + c.cp_lever * (f5 + f11);
-  double mtheta = c.half_l * (f4 - f10);
-  double malpha = c.half_l * (f5 - f11);
+  const CentrePlateLoads cp = centre_plate_loads(c, f);
+  double fx = cp.fx, fz = cp.fz, mphi = cp.mphi, mtheta = cp.mtheta, malpha = cp.malpha;
   // modal forces: COEF(loc)·(force on the flatcar), physical signs
   double q[4];
   for (int md = 0; md < 4; ++md) {

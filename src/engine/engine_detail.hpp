@@ -32,6 +32,34 @@ inline void truck_springs(const ModelCore& c, const std::array<SlipMemory, 2>& s
   }
 }
 
+/// The two trucks' equations of motion, one truck model for both programs
+/// (Section 5.1): M·Ẍ = GX + hunt, M·Z̈ = GZ − M·g, I·φ̈ = GΦ, with the
+/// generalized forces of elements::truck_generalized() from F(1..6), F(7..12).
+inline void truck_eom(const ModelCore& c, const DofIndex& d, const double* f, const double* hunt,
+                      double* dydt) {
+  const int tx[2] = {d.x_b, d.x_a}, tz[2] = {d.z_b, d.z_a}, tp[2] = {d.phi_b, d.phi_a};
+  for (int b = 0; b < 2; ++b) {
+    double gx, gz, gp;
+    elements::truck_generalized(c.truck[b], f + 6 * b, gx, gz, gp);
+    dydt[2 * tx[b]] = (gx + hunt[b]) * c.inv_truck_mass[b];
+    dydt[2 * tz[b]] = gz * c.inv_truck_mass[b] - c.g;
+    dydt[2 * tp[b]] = gp * c.inv_truck_inertia[b];
+  }
+}
+
+/// What the trucks' F4, F5, F6 and F10, F11, F12 put on the carbody at the centre
+/// plates (y = ±L/2, linear levers): lateral and vertical force (lb), roll, pitch
+/// and yaw moments (in.lb). The lateral forces act (H/2 + HTRK/2) below the c.g.
+struct CentrePlateLoads {
+  double fx, fz, mphi, mtheta, malpha;
+};
+
+inline CentrePlateLoads centre_plate_loads(const ModelCore& c, const double* f) {
+  const double f4 = f[3], f5 = f[4], f6 = f[5], f10 = f[9], f11 = f[10], f12 = f[11];
+  return {f5 + f11, f4 + f10, f6 + f12 + c.cp_lever * (f5 + f11), c.half_l * (f4 - f10),
+          c.half_l * (f5 - f11)};
+}
+
 /// Rail inputs and creep forces at t into ws (cached per t; zero in statics mode).
 void rail_inputs(const Model& m, double t, Workspace& ws);
 
