@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "engine/rk4.hpp"
+#include "frate/errors.hpp"
 #include "frate/run.hpp"
 #include "model/model_core.hpp"
 
@@ -98,6 +99,13 @@ Results run(const Model& m, const RunOptions& o) {
     if (i % every == 0 && in_window(t, o.store_from_s, o.store_to_s)) ++n_hist;
     if (o.debug_frames && in_window(t, o.debug_from_s, o.debug_to_s)) ++n_dbg;
   }
+  // the stored frames live in memory: refuse a schedule that would not fit
+  constexpr long max_frames = 2'000'000;  // about 2.5 GB for FRATX1
+  if (n_hist + n_dbg > max_frames)
+    throw InputError({m.input.source, 0, 0, "CONTRL", n_hist > n_dbg ? "IPRINT" : "STOPDB"},
+                     fmt::format("the run would store {} frames, more than the {} frate keeps in memory; "
+                                 "raise IPRINT or STARTM, or shorten the DEBUG window",
+                                 n_hist + n_dbg, max_frames));
   res.history.assign(n_hist, sized_frame(m));
   res.debug.assign(n_dbg, sized_frame(m));
   res.separations.reserve(max_separations);

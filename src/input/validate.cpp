@@ -1,5 +1,6 @@
 // validate(): what the model cannot accept (Section 3.4 and the fatal defaults).
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -62,6 +63,20 @@ class Checker {
     // time stepping
     if (!(in_.contrl.deltat > 0.0)) fail("DELTAT", 1, "must be > 0 (the integration step, s)");
     if (!(in_.contrl.stoptm > 0.0)) fail("STOPTM", 1, "must be > 0 (the simulation stop time, s)");
+    // a run is held in memory: bound its length (10^8 steps is about a minute of CPU)
+    constexpr double max_steps = 1e8;
+    if (in_.contrl.deltat > 0.0 && in_.contrl.stoptm / in_.contrl.deltat > max_steps) {
+      fail("STOPTM", 1,
+           fmt::format("is too long for DELTAT = {}: the run would take {:.3g} steps, more than "
+                       "the 1E8 frate accepts",
+                       detail::value_text(var("DELTAT"), in_, 0), in_.contrl.stoptm / in_.contrl.deltat));
+    }
+    if (in_.contrl.debug && in_.contrl.deltat > 0.0 &&
+        (std::min(in_.contrl.stopdb, in_.contrl.stoptm) - in_.contrl.stardb) / in_.contrl.deltat > 1e6) {
+      fail("STOPDB", 1,
+           "makes the DEBUG window longer than 1E6 steps: every step in it is listed "
+           "(Section 3.3.6 recommends DEBUG be used sparingly)");
+    }
     if (in_.contrl.startm > in_.contrl.stoptm) {
       fail("STARTM", 1,
            fmt::format("must not be after STOPTM = {}: no plot data would be stored",
