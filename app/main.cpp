@@ -173,6 +173,10 @@ int main(int argc, char** argv) {
   } catch (const frate::InputError& e) {
     std::cerr << "frate: " << e.what() << '\n';
     return input_error;
+  } catch (const frate::ModelError& e) {
+    // a deck that reads but cannot make a model is an input error too
+    std::cerr << "frate: cannot build the model: " << e.what() << '\n';
+    return input_error;
   } catch (const frate::NumericalError& e) {
     std::cerr << "frate: " << e.what() << '\n';
     return numerical;

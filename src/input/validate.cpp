@@ -165,7 +165,15 @@ class Checker {
     // ladings: three springs and dampers each (Z, X, roll)
     for (std::size_t i = 1; i <= 4; ++i) {
       // FRATF1: ladings 1-2 ride in the B trailer, 3-4 in the A trailer
-      if (!x1 && (nmas < 5 || (i > 2 && nmas < 7))) continue;
+      if (!x1 && (nmas < 5 || (i > 2 && nmas < 7))) {
+        if (value("MLAD", i) != 0.0) {
+          fail("MLAD", i,
+               fmt::format("is a lading in the {} trailer, which NMAS = {} leaves out (Section 5.1): "
+                           "set MLAD({}) = 0 or NMAS = {}",
+                           i <= 2 ? "B" : "A", nmas, i, i <= 2 ? 5 : 7));
+        }
+        continue;
+      }
       bool springs = false;
       for (std::size_t k = 3 * i - 2; k <= 3 * i; ++k) {
         springs = springs || value("KLAD", k) != 0.0 || value("CLAD", k) != 0.0;
@@ -180,6 +188,19 @@ class Checker {
       need_positive("KLAD", 3 * i - 2,
                     fmt::format("lading {} (MLAD({}) > 0) rests on its vertical spring KLAD({})", i, i,
                                 3 * i - 2));
+    }
+
+    // the model numbers its ladings from 1: no gap before a lading that has a mass
+    for (std::size_t i = 1; i <= 4; ++i) {
+      if (value("MLAD", i) != 0.0) continue;
+      for (std::size_t j = i + 1; j <= 4; ++j) {
+        if (value("MLAD", j) != 0.0) {
+          fail("MLAD", i,
+               fmt::format("leaves a gap: lading {} has a mass, and ladings are numbered from 1 "
+                           "(MLAD(1..n) > 0): move it to number {}",
+                           j, i));
+        }
+      }
     }
 
     // excitation

@@ -43,3 +43,22 @@ TEST(InputLimits, ScheduleThatCannotBeStoredIsAnInputError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(InputLadings, NumberedFromOne) {
+  std::string deck = frate::test::example("fradx1.nml");
+  const std::string from = "MLAD = 19.43, 19.43, 19.43, 19.43,";
+  deck.replace(deck.find(from), from.size(), "MLAD = 0., 19.43, 19.43, 19.43,");
+  const std::string inlad = "INLAD = .171E5, .171E5, .171E5, .171E5,";
+  deck.replace(deck.find(inlad), inlad.size(), "INLAD = 0., .171E5, .171E5, .171E5,");
+  const std::string klad = "KLAD = .621E5, .690E4, .114E9,";
+  deck.replace(deck.find(klad), klad.size(), "KLAD = 0., 0., 0.,");
+  const std::string clad = "CLAD = 70., 52., .14E6,";
+  deck.replace(deck.find(clad), clad.size(), "CLAD = 0., 0., 0.,");
+  EXPECT_EQ(input_error(deck),
+            "t.nml:36: group VEHIC, variable MLAD(1): value 0 leaves a gap: lading 2 has a mass, and "
+            "ladings are numbered from 1 (MLAD(1..n) > 0): move it to number 1");
+}
+
+}  // namespace

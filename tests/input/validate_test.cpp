@@ -97,8 +97,14 @@ TEST(InputValidate, MassesAndInertias) {
                      "t.nml:20: group VEHIC, variable M(4): value 0 must be > 0: FRATF1 with NMAS = 7 needs the "
                      "masses M(1..7)");
   // NMAS = 5 leaves the A trailer out: M(6), M(7) and INERT(10..13) may be 0
-  EXPECT_NO_THROW((void)parse_input(
-      f1_deck("M=2*22.33,125.0,8.179,113.34,8.179,113.34,", "NMAS=5, M=2*22.33,125.0,8.179,113.34,0.,0.,"), "t.nml"));
+  std::string nmas5 =
+      f1_deck("M=2*22.33,125.0,8.179,113.34,8.179,113.34,", "NMAS=5, M=2*22.33,125.0,8.179,113.34,0.,0.,");
+  // but not its ladings 3 and 4
+  EXPECT_INPUT_ERROR(nmas5, F1,
+                     "t.nml:44: group VEHIC, variable MLAD(3): value 19.24 is a lading in the A trailer, which "
+                     "NMAS = 5 leaves out (Section 5.1): set MLAD(3) = 0 or NMAS = 7");
+  nmas5.replace(nmas5.find("MLAD = 19.24, 19.24, 19.24, 19.24,"), 34, "MLAD = 19.24, 19.24, 0.0, 0.0,");
+  EXPECT_NO_THROW((void)parse_input(nmas5, "t.nml"));
   EXPECT_INPUT_ERROR(f1_deck(".20E5, .12E6, .221E7, .226E7,\n.20E5", "0., .12E6, .221E7, .226E7,\n.20E5"), F1,
                      "t.nml:22: group VEHIC, variable INERT(6): value 0 must be > 0: FRATF1 with NMAS = 7 needs the "
                      "inertias INERT(1..13)");
