@@ -142,6 +142,9 @@ int main(int argc, char** argv) {
   CLI::App app{"frate: freight car response analysis (FRATX1 boxcar, FRATF1 trailer on flatcar)"};
   app.set_version_flag("--version", std::string("frate ") + FRATE_VERSION);
   app.require_subcommand(1);
+  app.footer(
+      "Exit status: 0 success, 2 input error (file, line, group and variable named), "
+      "3 numerical failure (time and DOF named; outputs so far kept), 1 anything else.");
 
   Common check_opts;
   auto* check = app.add_subcommand("check", "validate a deck and print its input listing");
