@@ -47,22 +47,10 @@ struct Kinematics {
   auto dis = [y](int k) { return y[2 * k + 1]; };
   const double x3 = dis(d.x_c), z3 = dis(d.z_c), p3 = dis(d.phi_c), th = dis(d.theta), al = dis(d.alpha);
   const double x3d = vel(d.x_c), z3d = vel(d.z_c), p3d = vel(d.phi_c), thd = vel(d.theta), ald = vel(d.alpha);
-  const int tx[2] = {d.x_b, d.x_a}, tz[2] = {d.z_b, d.z_a}, tp[2] = {d.phi_b, d.phi_a};
   for (int b = 0; b < 2; ++b) {
     const double s = b == 0 ? 1.0 : -1.0;  // B truck at y = +L/2
     elements::TruckKinematics& k = out.truck[b];
-    k.x = dis(tx[b]);
-    k.z = dis(tz[b]);
-    k.phi = dis(tp[b]);
-    k.xd = vel(tx[b]);
-    k.zd = vel(tz[b]);
-    k.phid = vel(tp[b]);
-    k.zi_left = zi[3 * b];
-    k.zi_lat = zi[3 * b + 1];
-    k.zi_right = zi[3 * b + 2];
-    k.zid_left = zid[3 * b];
-    k.zid_lat = zid[3 * b + 1];
-    k.zid_right = zid[3 * b + 2];
+    detail::truck_own_motion(d, b, y, zi, zid, k);
     k.z_cp = z3 + s * c.half_l * th + c.c_z[b] * ek;
     k.zd_cp = z3d + s * c.half_l * thd + c.c_z[b] * ekd;
     k.x_cp = x3 + c.cp_lever * p3 + s * c.half_l * al + c.c_x_kin[b] * ek;

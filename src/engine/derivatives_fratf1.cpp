@@ -51,23 +51,11 @@ void derivatives_fratf1(const Model& m, const std::array<SlipMemory, 2>& slip, d
 
   // trucks: centre plates linear in θ, modal locations 2-4 (B) and 7-9 (A)
   elements::TruckKinematics k[2];
-  const int tx[2] = {d.x_b, d.x_a}, tz[2] = {d.z_b, d.z_a}, tp[2] = {d.phi_b, d.phi_a};
   const int loc_z[2] = {1, 6}, loc_x[2] = {2, 7}, loc_p[2] = {3, 8};
   for (int b = 0; b < 2; ++b) {
     const double s = b == 0 ? 1.0 : -1.0;
     elements::TruckKinematics& q = k[b];
-    q.x = dis(tx[b]);
-    q.z = dis(tz[b]);
-    q.phi = dis(tp[b]);
-    q.xd = vel(tx[b]);
-    q.zd = vel(tz[b]);
-    q.phid = vel(tp[b]);
-    q.zi_left = ws.zi[3 * b];
-    q.zi_lat = ws.zi[3 * b + 1];
-    q.zi_right = ws.zi[3 * b + 2];
-    q.zid_left = ws.zid[3 * b];
-    q.zid_lat = ws.zid[3 * b + 1];
-    q.zid_right = ws.zid[3 * b + 2];
+    truck_own_motion(d, b, y, ws.zi.data(), ws.zid.data(), q);
     q.z_cp = z3 + s * c.half_l * th + mz[loc_z[b]];
     q.zd_cp = z3d + s * c.half_l * thd + mzd[loc_z[b]];
     q.x_cp = x3 + c.cp_lever * p3 + s * c.half_l * al + mz[loc_x[b]];

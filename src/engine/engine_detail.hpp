@@ -32,6 +32,26 @@ inline void truck_springs(const ModelCore& c, const std::array<SlipMemory, 2>& s
   }
 }
 
+/// Truck b's own motion (X, Z, φ and rates, Appendix B layout) and its rail inputs
+/// ZI(3b+1..3b+3) into its kinematics. The carbody points it meets are each program's
+/// own (FRATX1's torsion mode, FRATF1's modal locations) and are set by the caller.
+inline void truck_own_motion(const DofIndex& d, int b, const double* y, const double* zi,
+                             const double* zid, elements::TruckKinematics& k) {
+  const int x = b == 0 ? d.x_b : d.x_a, z = b == 0 ? d.z_b : d.z_a, p = b == 0 ? d.phi_b : d.phi_a;
+  k.x = y[2 * x + 1];
+  k.z = y[2 * z + 1];
+  k.phi = y[2 * p + 1];
+  k.xd = y[2 * x];
+  k.zd = y[2 * z];
+  k.phid = y[2 * p];
+  k.zi_left = zi[3 * b];
+  k.zi_lat = zi[3 * b + 1];
+  k.zi_right = zi[3 * b + 2];
+  k.zid_left = zid[3 * b];
+  k.zid_lat = zid[3 * b + 1];
+  k.zid_right = zid[3 * b + 2];
+}
+
 /// The two trucks' equations of motion, one truck model for both programs
 /// (Section 5.1): M·Ẍ = GX + hunt, M·Z̈ = GZ − M·g, I·φ̈ = GΦ, with the
 /// generalized forces of elements::truck_generalized() from F(1..6), F(7..12).

@@ -17,6 +17,11 @@ constexpr double pi = 3.14159265358979323846;
 /// Throws ModelError unless v > 0.
 void require_positive(double v, const char* name);
 
+/// The number of ladings n (MLAD(1..n) > 0, numbered from 1), each with INLAD and its
+/// vertical KLAD > 0. `max_lading` is how many the configuration carries (FRATX1 4;
+/// FRATF1 2 per trailer NMAS includes). Throws ModelError otherwise.
+int count_ladings(const Vehic& v, int max_lading);
+
 /// Truck B (b = 0: springs 1-6) or A (b = 1: 7-12) with the CompatProfile's truck switches;
 /// f4s is the carbody dead weight on the truck (MCPL's C1), lb.
 elements::TruckParams make_truck(const Input& in, const CompatProfile& cp, int b, double f4s);

@@ -69,18 +69,7 @@ Model build_fratf1(const Input& in, const CompatProfile& cp) {
   const double deg = cp.deg_per_rad();
 
   // ladings 1-2 ride in the B trailer, 3-4 in the A trailer
-  int n_lad = 0;
-  for (int i = 0; i < 4; ++i)
-    if (v.mlad[i] > 0.0) n_lad = i + 1;
-  for (int i = 0; i < n_lad; ++i) {
-    if (!(v.mlad[i] > 0.0))
-      throw ModelError(fmt::format("lading {} has no mass but lading {} has; number ladings from 1", i + 1, n_lad));
-    if (i / 2 >= n_trailers)
-      throw ModelError(fmt::format("lading {} rides in the {} trailer, which NMAS = {} leaves out", i + 1,
-                                   i < 2 ? "B" : "A", v.nmas));
-    require_positive(v.inlad[i], fmt::format("INLAD({})", i + 1).c_str());
-    require_positive(v.klad[3 * i], fmt::format("KLAD({})", 3 * i + 1).c_str());
-  }
+  const int n_lad = count_ladings(v, 2 * n_trailers);
 
   // layout (Appendix B, Table 5-1)
   DofIndex& d = m.dof;

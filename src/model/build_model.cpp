@@ -21,6 +21,22 @@ void require_positive(double v, const char* name) {
   if (!(v > 0.0)) throw ModelError(fmt::format("{} must be positive for the model, got {}", name, v));
 }
 
+int count_ladings(const Vehic& v, int max_lading) {
+  int n = 0;
+  for (int i = 0; i < 4; ++i)
+    if (v.mlad[i] > 0.0) n = i + 1;
+  for (int i = 0; i < n; ++i) {
+    if (!(v.mlad[i] > 0.0))
+      throw ModelError(fmt::format("lading {} has no mass but lading {} has; number ladings from 1", i + 1, n));
+    if (i >= max_lading)
+      throw ModelError(fmt::format("lading {} rides in the {} trailer, which NMAS = {} leaves out", i + 1,
+                                   i < 2 ? "B" : "A", v.nmas));
+    require_positive(v.inlad[i], fmt::format("INLAD({})", i + 1).c_str());
+    require_positive(v.klad[3 * i], fmt::format("KLAD({})", 3 * i + 1).c_str());
+  }
+  return n;
+}
+
 /// Carbody dead weight on each truck, lading included (MCPL's C1, statics), lb.
 /// Moment balance about the trucks; on a symmetric deck both equal (M3 + ΣMLAD)·g/2.
 }  // namespace detail
@@ -151,15 +167,7 @@ Model build_model(const Input& in, const CompatProfile& cp) {
   const double deg = cp.deg_per_rad();
 
   // ladings: 1..n with MLAD > 0
-  int n_lad = 0;
-  for (int i = 0; i < 4; ++i)
-    if (v.mlad[i] > 0.0) n_lad = i + 1;
-  for (int i = 0; i < n_lad; ++i) {
-    if (!(v.mlad[i] > 0.0))
-      throw ModelError(fmt::format("lading {} has no mass but lading {} has; number ladings from 1", i + 1, n_lad));
-    require_positive(v.inlad[i], fmt::format("INLAD({})", i + 1).c_str());
-    require_positive(v.klad[3 * i], fmt::format("KLAD({})", 3 * i + 1).c_str());
-  }
+  const int n_lad = count_ladings(v, 4);
   m.n_lading = n_lad;
   m.n_modes = 1;
   m.n_dof = 12 + 3 * n_lad;
