@@ -59,28 +59,9 @@ void BM_Fratx1Rk4Step(benchmark::State& st) {
 }
 BENCHMARK(BM_Fratx1Rk4Step)->Arg(0)->Arg(1)->ArgName("compat");
 
-void BM_Fratx1WholeRun(benchmark::State& st) {
-  const Model m = build_model(example(), compat_profile(fidelity_of(st), Program::FRATX1));
-  RunOptions o = default_run_options(example());
-  o.debug_frames = false;  // without output: no frames stored
-  o.store_from_s = 1e9;
-  for (auto _ : st) {
-    Results r = run(m, o);
-    benchmark::DoNotOptimize(r.steps);
-    if (r.steps != 3800) st.SkipWithError("the run did not take 3800 steps");
-  }
-  st.SetItemsProcessed(st.iterations() * 3800);
-}
-BENCHMARK(BM_Fratx1WholeRun)->Arg(0)->Arg(1)->ArgName("compat")->Unit(benchmark::kMillisecond);
-
-}  // namespace
-
-namespace {
-
-// FRATF1 (issue 5): the example's whole 19 s run, target under 5 ms.
-void BM_Fratf1WholeRun(benchmark::State& st) {
-  static const Input in = read_input(FRATE_SOURCE_DIR "/examples/fradf1.nml");
-  const Model m = build_model(in, compat_profile(fidelity_of(st), Program::FRATF1));
+// a deck's whole 19 s run (3800 steps) without output: no frames stored
+void whole_run(benchmark::State& st, const Input& in) {
+  const Model m = build_model(in, compat_profile(fidelity_of(st), in.program));
   RunOptions o = default_run_options(in);
   o.debug_frames = false;
   o.store_from_s = 1e9;
@@ -90,6 +71,19 @@ void BM_Fratf1WholeRun(benchmark::State& st) {
     if (r.steps != 3800) st.SkipWithError("the run did not take 3800 steps");
   }
   st.SetItemsProcessed(st.iterations() * 3800);
+}
+
+void BM_Fratx1WholeRun(benchmark::State& st) { whole_run(st, example()); }
+BENCHMARK(BM_Fratx1WholeRun)->Arg(0)->Arg(1)->ArgName("compat")->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+namespace {
+
+// FRATF1 (issue 5): the example's whole 19 s run, target under 5 ms.
+void BM_Fratf1WholeRun(benchmark::State& st) {
+  static const Input in = read_input(FRATE_SOURCE_DIR "/examples/fradf1.nml");
+  whole_run(st, in);
 }
 BENCHMARK(BM_Fratf1WholeRun)->Arg(0)->Arg(1)->ArgName("compat")->Unit(benchmark::kMillisecond);
 
