@@ -44,6 +44,7 @@ struct Results {
   std::vector<Frame> debug;                 // every step in STARDB..STOPDB when DEBUG
   std::vector<Frame> history;               // print schedule in STARTM..STOPTM
   std::optional<Failure> failure;           // set when the run blew up
+  bool interrupted = false;                 // RunOptions::cancel stopped the run early
   long steps = 0;                           // integration steps taken
 };
 

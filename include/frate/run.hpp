@@ -4,6 +4,7 @@
 // Nothing is allocated and nothing is written inside the integration loop.
 
 #include <array>
+#include <atomic>
 #include <vector>
 
 #include "frate/compat.hpp"
@@ -22,6 +23,9 @@ struct RunOptions {
   double debug_from_s = 0.0;   // STARDB, s
   double debug_to_s = 0.0;     // STOPDB, s
   double blowup_limit = 1e6;   // |state| beyond this (in, in/s, rad) stops the run
+  /// When set and true, the run stops after the step in progress and returns what it
+  /// has with Results::interrupted set (a signal handler sets it; nothing else is needed).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// NPRINT = IPRINT steps, STARTM..STOPTM, and DEBUG from STARDB..STOPDB.

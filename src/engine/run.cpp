@@ -178,6 +178,10 @@ Results run(const Model& m, const RunOptions& o) {
       }
       if (check(t)) break;
       store(step, t);
+      if (o.cancel && o.cancel->load(std::memory_order_relaxed)) {
+        res.interrupted = true;
+        break;
+      }
     }
   }
   res.history.resize(i_hist);
