@@ -19,6 +19,7 @@
 #include "frate/output.hpp"
 #include "frate/pictures.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 #include "sweep_command.hpp"
 
 namespace fs = std::filesystem;
@@ -97,8 +98,7 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
   }
 
   const frate::Model model = frate::build_model(input, profile);
-  frate::RunOptions options = frate::default_run_options(input);
-  options.print_every_steps = frate::print_interval_steps(input);
+  frate::RunOptions options = frate::run_options(input);
   const frate::Results results = frate::run(model, options);
 
   const auto channels = frate::selected_channels(input);

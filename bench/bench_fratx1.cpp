@@ -5,10 +5,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "engine/rk4.hpp"
+#include "frate/rk4.hpp"
 #include "frate/compat.hpp"
 #include "frate/input.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 
 namespace {
 
@@ -31,7 +32,7 @@ void BM_Fratx1Derivatives(benchmark::State& st) {
   double t = 0.0;
   for (auto _ : st) {
     t += 1e-4;  // a new time each call: the rail inputs are re-evaluated
-    derivatives(m, s.slip, t, s.y.data(), dydt.data(), ws);
+    derivatives(m, s.memory(), t, s.y.data(), dydt.data(), ws);
     benchmark::DoNotOptimize(dydt.data());
   }
 }
@@ -43,7 +44,8 @@ void BM_Fratx1Rk4Step(benchmark::State& st) {
   const std::vector<double> y0 = s.y;
   Workspace ws(m);
   Rk4 rk(m.n_state());
-  auto sys = [&](double t, const double* y, double* d) { derivatives(m, s.slip, t, y, d, ws); };
+  const Memory mem = s.memory();
+  auto sys = [&](double t, const double* y, double* d) { derivatives(m, mem, t, y, d, ws); };
   double t = 0.0;
   long n = 0;
   for (auto _ : st) {
@@ -62,7 +64,7 @@ BENCHMARK(BM_Fratx1Rk4Step)->Arg(0)->Arg(1)->ArgName("compat");
 // a deck's whole 19 s run (3800 steps) without output: no frames stored
 void whole_run(benchmark::State& st, const Input& in) {
   const Model m = build_model(in, compat_profile(fidelity_of(st), in.program));
-  RunOptions o = default_run_options(in);
+  RunOptions o = run_options(in);
   o.debug_frames = false;
   o.store_from_s = 1e9;
   for (auto _ : st) {
@@ -96,7 +98,7 @@ void BM_Fratf1Derivatives(benchmark::State& st) {
   double t = 0.0;
   for (auto _ : st) {
     t += 1e-4;
-    derivatives(m, s.slip, t, s.y.data(), dydt.data(), ws);
+    derivatives(m, s.memory(), t, s.y.data(), dydt.data(), ws);
     benchmark::DoNotOptimize(dydt.data());
   }
 }

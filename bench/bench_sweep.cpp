@@ -16,6 +16,7 @@
 #include "frate/input.hpp"
 #include "frate/model.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 #include "frate/sweep.hpp"
 
 namespace {
@@ -56,8 +57,8 @@ void BM_SweepBaselineSingleRun(benchmark::State& state) {
   const frate::CompatProfile profile = frate::compat_profile(frate::Fidelity::documented, in.program);
   for (auto _ : state) {
     const frate::Model m = frate::build_model(in, profile);
-    frate::Results r = frate::run(m, frate::default_run_options(in));
-    benchmark::DoNotOptimize(r.history.data());
+    frate::Results r = frate::run(m, frate::run_options(in));
+    benchmark::DoNotOptimize(r.history.state().data());
   }
   state.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
@@ -91,8 +92,8 @@ void BM_SweepSpeedupAndOverhead(benchmark::State& state) {
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
     for (const auto& in : inputs) {
-      frate::Results r = frate::run(frate::build_model(in, profile), frate::default_run_options(in));
-      benchmark::DoNotOptimize(r.history.data());
+      frate::Results r = frate::run(frate::build_model(in, profile), frate::run_options(in));
+      benchmark::DoNotOptimize(r.history.state().data());
     }
     plain += seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
@@ -132,8 +133,8 @@ void BM_SweepCaseOverheadCpu(benchmark::State& state) {
     const frate::Case& c = cases[k++ % cases.size()];
     const frate::Input in = frate::case_input(base, study, c);
     double t0 = thread_cpu_s();
-    frate::Results r = frate::run(frate::build_model(in, profile), frate::default_run_options(in));
-    benchmark::DoNotOptimize(r.history.data());
+    frate::Results r = frate::run(frate::build_model(in, profile), frate::run_options(in));
+    benchmark::DoNotOptimize(r.history.state().data());
     plain += thread_cpu_s() - t0;
     t0 = thread_cpu_s();
     benchmark::DoNotOptimize(runner(c).data());

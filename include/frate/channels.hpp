@@ -22,7 +22,7 @@ struct Channel {
   std::string_view key;      // stable id for CSV/JSON/sweeps, e.g. "g04c1_wheel_b_left_vertical"
   std::string_view title;    // legend text as the listing prints it
   std::string_view unit;     // "in", "lb", "deg", "g", "in.lb"
-  double (*value)(const Model&, const Frame&);
+  double (*value)(const Model&, const FrameView&);
 };
 
 /// Every channel of a program, in group/curve order.

@@ -53,6 +53,13 @@ class NumericalError : public Error {
   std::string dof_;
 };
 
+/// A run asked of the engine that it cannot hold (more frames than it keeps in memory).
+/// Worded in engine terms; the input layer checks the same limits in deck terms first.
+class CapacityError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// A file that cannot be written or read for reasons other than its content.
 class IoError : public Error {
  public:

@@ -15,15 +15,17 @@
 
 #include <array>
 #include <memory>
+#include <span>
+#include <string_view>
 #include <string>
 #include <vector>
 
 #include "frate/compat.hpp"
 #include "frate/input.hpp"
+#include "frate/rail_input.hpp"
+#include "frate/vehicle.hpp"
 
 namespace frate {
-
-struct ModelCore;  // force elements and precomputed constants (src/model/model_core.hpp)
 
 /// DOF indices (0-based), Appendix B order. The first 11 are common to both programs.
 /// FRATF1 (Table 5-1): then X4 X5 Z4 Z5 PHI4 PHI5 THETAV ALPHAV (B tandem 4, B trailer 5),
@@ -44,14 +46,24 @@ struct DofIndex {
   int pitch_body[2] = {-1, -1}, yaw_body[2] = {-1, -1};  // THETAV/ALPHAV, THETAT/ALPHAT
 };
 
+/// The six springs of a truck, F(6b+1..6b+6) for truck b (0 = B, 1 = A), Section 4.1.
+enum class TruckSpring : int {
+  wheel_left = 0,          // F1: left wheel/rail vertical
+  lateral = 1,             // F2: wheel/rail lateral (flange)
+  wheel_right = 2,         // F3: right wheel/rail vertical
+  vertical = 3,            // F4: centre plate / vertical suspension
+  lateral_suspension = 4,  // F5: lateral suspension
+  roll = 5,                // F6: roll moment at the centre plate
+};
+
 /// Force array index table: force[k] for k < n_springs is F(k+1) of Section 4.1 (FRATX1)
 /// or Tables 4-2/5-4 (FRATF1); then per lading i (0-based) force[n_springs + 3i + {0, 1, 2}]
 /// = FLz, FLx, FLphi, the forces on the lading (lb, lb, in.lb), positive as the manual prints
 /// them; FRATF1 then appends the hitch roll moments MHB, MHA (in.lb, never printed).
 struct Model {
-  Program program = Program::FRATX1;
+  Program program = Program::FRATX1;  // which vehicle built it (the factory's, the listing's)
   CompatProfile compat;
-  Input input;                        // the deck the model was built from (for output code)
+  Input input;                        // the deck the model was built from (the listing echoes it)
 
   int n_modes = 1;                    // carbody modes (FRATX1: the torsion mode; FRATF1: NMODES)
   int n_lading = 0;                   // lading masses, 0..4
@@ -65,16 +77,12 @@ struct Model {
   std::vector<double> mass;              // (n_dof) lb.s²/in or in.lb.s²; 1 for a mode
   std::vector<char> rotational;          // (n_dof) 1 for roll/pitch/yaw DOFs and modes
 
-  std::array<double, 18> torsion_coef{};  // COEF(1..18) of Table 4-6 (FRATX1)
-  std::vector<double> modal_coef;         // (46 x n_modes) COEF(loc, mode), column-major (FRATF1)
-  int n_trailers = 0;                     // FRATF1: 0 (NMAS 3), 1 (NMAS 5), 2 (NMAS 7)
-  std::array<double, 4> omega{};          // 2π·RF, rad/s
-  std::array<double, 4> zeta{};           // ZETA
   double g = 386.0;                       // in/s², from the CompatProfile
   double deltat = 0.005;                  // s
   long n_steps = 0;                       // round(STOPTM/DELTAT)
 
-  std::shared_ptr<const ModelCore> core;  // the force elements, for the engine
+  std::shared_ptr<const Vehicle> vehicle;   // the physics: derivatives, statics, channels
+  std::shared_ptr<const RailInput> rail;    // what the track does (SINEIN, RECSIN, PULSE, HUNT, ...)
 
   int n_state() const { return 2 * n_dof; }
   static int vel(int dof_k) { return 2 * dof_k; }      // y index of DOF k's velocity
@@ -83,11 +91,20 @@ struct Model {
   int lading_x(int i) const { return dof.lading + 3 * i + 1; }
   int lading_phi(int i) const { return dof.lading + 3 * i + 2; }
   int lading_force(int i) const { return n_springs + 3 * i; }  // FLz; +1 FLx, +2 FLphi
+  static int truck_spring(int b, TruckSpring s) { return 6 * b + static_cast<int>(s); }
 };
 
-/// Assembles the model. Throws ModelError when the deck cannot make a model
-/// (a mass or inertia the model needs is zero; NMODES > 1 for FRATX1; OR(1) = 0 with
-/// a torsion mode; a FRATF1 lading without its trailer).
+/// The model factory: the vehicle the deck's program names (src/vehicles/), with the
+/// rail input its EXCIT group describes. Throws ModelError when the deck cannot make a
+/// model (a mass or inertia the model needs is zero; NMODES > 1 for FRATX1; OR(1) = 0
+/// with a torsion mode; a FRATF1 lading without its trailer).
 Model build_model(const Input& input, const CompatProfile& compat);
+
+/// The same with another rail input (a track file, a test's own source).
+Model build_model(const Input& input, const CompatProfile& compat, std::shared_ptr<const RailInput> rail);
+
+/// The channels and group titles of a program's vehicle, without building a model.
+std::span<const Channel> vehicle_channels(Program program);
+std::span<const std::string_view> vehicle_group_titles(Program program);
 
 }  // namespace frate

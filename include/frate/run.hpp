@@ -14,9 +14,11 @@
 
 namespace frate {
 
-/// What a run stores. The caller (CLI, output code) fills it.
+/// What a run stores: the print schedule and the DEBUG window, in steps and seconds.
+/// run_options(Input) (frate/run_options.hpp) builds it from a deck: NPRINT steps between
+/// stored frames, STARTM..STOPTM, DEBUG in STARDB..STOPDB.
 struct RunOptions {
-  int print_every_steps = 1;   // NPRINT: store a history Frame every N steps
+  int print_every_steps = 1;   // NPRINT: store a history frame every N steps
   double store_from_s = 0.0;   // STARTM, s
   double store_to_s = 0.0;     // STOPTM, s
   bool debug_frames = false;   // DEBUG: store every step in STARDB..STOPDB
@@ -28,9 +30,6 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;
 };
 
-/// NPRINT = IPRINT steps, STARTM..STOPTM, and DEBUG from STARDB..STOPDB.
-RunOptions default_run_options(const Input& input);
-
 /// Slip memory of one truck's friction snubbers, committed at accepted steps.
 struct SlipMemory {
   double disr4 = 0.0;  // vertical snubber zero-force deflection, in
@@ -38,44 +37,69 @@ struct SlipMemory {
   int side6 = 0;       // side of side-bearing contact the roll memory belongs to
 };
 
-/// The run state: time, the state vector (model.hpp layout) and the slip memory.
+/// The modal state the springs saw at the previous evaluation: under
+/// CompatProfile::modal_lag_in_kinematics the 1981 FRATX1 kinematics read it instead of
+/// the state's own (docs/model.md §9). Unused otherwise.
+struct ModalLag {
+  double eta = 0.0;   // η, the previous evaluation's
+  double etad = 0.0;  // η̇
+};
+
+/// Everything the derivative remembers between evaluations. It is an argument of the
+/// derivative and comes back in Workspace::next; nothing is hidden anywhere else.
+struct Memory {
+  std::array<SlipMemory, 2> slip{};  // truck B, truck A
+  ModalLag lag;
+};
+
+/// The run state: time, the state vector (model.hpp layout) and the memory.
 struct State {
   double t = 0.0;
   std::vector<double> y;              // (n_state)
-  std::array<SlipMemory, 2> slip{};   // truck B, truck A
+  std::array<SlipMemory, 2> slip{};   // truck B, truck A: committed at accepted steps
+  ModalLag lag;                       // the 1981 modal lag (see ModalLag)
+  Memory memory() const { return {slip, lag}; }
 };
 
-/// Scratch of one derivative evaluation. Holds what the last evaluation computed
-/// (forces, rail inputs, the slip memory to commit) and, when the CompatProfile asks
-/// for it, the lagged modal state of the previous evaluation (FRATX1.md §14).
+/// Scratch and outputs of one derivative evaluation: what it computed (forces, rail
+/// inputs) and the memory to commit if its state is accepted. Holds no memory of its own:
+/// the same arguments give the same results whatever the workspace saw before.
 struct Workspace {
   explicit Workspace(const Model& m);
   std::vector<double> force;          // (n_force) model.hpp force table
-  std::array<double, 6> zi{};         // ZI(1..6), in
-  std::array<double, 6> zid{};        // d/dt ZI(1..6), in/s
-  std::array<double, 2> hunt{};       // creep forces on trucks B, A, lb
-  std::array<SlipMemory, 2> slip_next{};
-  std::array<double, 4> eta_lag{};    // modal state seen by the kinematics (lag switch)
-  std::array<double, 4> etad_lag{};
-  bool statics = false;               // statics: no excitation, no modal lag, sliders unloaded
-  // rail input cache: inputs depend on t only, and RK4 evaluates each t twice
+  RailSample rail;                    // ZI(1..6), their rates, the creep forces on trucks B, A
+  Memory next;                        // slip memory and modal lag after this evaluation
+  bool statics = false;               // statics: no rail input, no modal lag, sliders unloaded
+  // rail input cache: a pure function of t, and RK4 evaluates each t twice
   double cached_t = -1e300;
 };
 
-/// dy/dt at (t, y), with the committed slip memory. Fills ws.force, ws.zi, ws.slip_next.
-void derivatives(const Model& m, const std::array<SlipMemory, 2>& slip, double t,
-                 const double* y, double* dydt, Workspace& ws);
+/// dy/dt at (t, y) with the memory `mem`: Model::vehicle's derivative. Pure; fills
+/// ws.force, ws.rail, ws.next.
+void derivatives(const Model& m, const Memory& mem, double t, const double* y, double* dydt, Workspace& ws);
 
 /// dy/dt from a given force array (the model.hpp table) instead of the kinematics:
 /// the equations of motion alone.
 void derivatives_from_forces(const Model& m, const double* y, const double* force,
-                             const double* hunt, double* dydt);
+                             const double* creep, double* dydt);
 
-/// The static state: the 1981 closed form when compat.closed_form_statics, else
-/// Newton on the accelerations with velocities zero and no excitation.
-/// Sets the slip memory so the snubbers are unloaded. Throws NumericalError when
-/// Newton does not converge.
+/// The rail sample at t into ws.rail (cached per t; zero in statics mode).
+void rail_inputs(const Model& m, double t, Workspace& ws);
+
+/// The static state: the vehicle's closed form when compat.closed_form_statics, else
+/// Newton on the accelerations with velocities zero and no rail input. Sets the slip
+/// memory so the snubbers are unloaded, and the modal lag to the static modal state.
+/// Throws NumericalError naming the worst DOF when Newton does not converge.
 State static_equilibrium(const Model& m);
+
+/// The frame of a static state: velocities zero, no rail input, sliders unloaded
+/// (what the static wheel loads and the linearisation start from).
+struct StaticFrame {
+  std::vector<double> y, ydot, force;
+  RailSample rail;
+  FrameView view() const { return {0.0, y, ydot, force, rail.zi, rail.zid}; }
+};
+StaticFrame static_frame(const Model& m, const State& s);
 
 /// Largest |generalized force residual| at a state with velocities zero and no
 /// excitation, lb or in.lb (mode rows scaled by the car weight's lever of 1 in).
@@ -96,12 +120,23 @@ Energy energy(const Model& m, const State& s, double t = 0.0);
 /// The initial deflections as Figure 4.6 prints them: Z(1), Z(2), Z(3), THETA, ZLAD(i).
 std::vector<InitialDeflection> initial_deflections(const Model& m, const State& s);
 
-/// Builds the model, solves the statics and integrates to STOPTM.
+/// Builds the model, solves the statics and integrates to STOPTM: a loop over a
+/// Simulator (frate/simulator.hpp) with an observer that stores the schedule.
 /// A blow-up (NaN, or |state| > blowup_limit) ends the run with Results.failure set;
-/// the history so far is kept. Throws ModelError / InputError for a bad deck.
+/// the history so far is kept. Throws ModelError for a deck that makes no model, and
+/// CapacityError when the options would store more frames than a run keeps in memory.
 Results run(const Input& input, const CompatProfile& compat, const RunOptions& options);
 
 /// The same with an already built model.
 Results run(const Model& model, const RunOptions& options);
+
+/// Frames a run may keep in memory (history + DEBUG).
+inline constexpr long max_stored_frames = 2'000'000;
+
+/// How many history and DEBUG frames `options` store for `model`.
+struct StoredFrames {
+  long history = 0, debug = 0;
+};
+StoredFrames stored_frames(long n_steps, double deltat, const RunOptions& options);
 
 }  // namespace frate

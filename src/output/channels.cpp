@@ -4,16 +4,14 @@
 
 #include <charconv>
 
-#include "output/channels_table.hpp"
+#include "frate/model.hpp"
 
 namespace frate {
 
-std::span<const Channel> all_channels(Program program) {
-  return program == Program::FRATX1 ? fratx1_channels() : fratf1_channels();
-}
+std::span<const Channel> all_channels(Program program) { return vehicle_channels(program); }
 
 std::string_view group_title(Program program, int group) {
-  const auto titles = program == Program::FRATX1 ? fratx1_group_titles() : fratf1_group_titles();
+  const auto titles = vehicle_group_titles(program);
   if (group < 1 || static_cast<std::size_t>(group) > titles.size()) return {};
   return titles[static_cast<std::size_t>(group - 1)];
 }

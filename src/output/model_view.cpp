@@ -6,25 +6,12 @@
 
 namespace frate::view {
 
-const Input& input(const Model& m) { return m.input; }
 double gravity(const Model& m) { return m.g; }
 double deg_per_rad(const Model& m) { return m.compat.deg_per_rad(); }
 
 int lading_dof(const Model& m, int lading, int component) {
   if (lading < 1 || lading > m.n_lading) return 0;
   return m.dof.lading + 3 * (lading - 1) + component + 1;
-}
-
-double coef(const Model& m, int k) {
-  if (k < 1 || k > static_cast<int>(m.torsion_coef.size()) || m.n_modes < 1) return 0.0;
-  return m.torsion_coef[static_cast<std::size_t>(k - 1)];
-}
-
-double modal_coef(const Model& m, int loc, int mode) {
-  const auto& c = m.input.modal.coef;
-  if (loc < 1 || loc > 46 || mode < 1 || mode > m.input.modal.nmodes) return 0.0;
-  const auto i = static_cast<std::size_t>((loc - 1) + 46 * (mode - 1));
-  return i < c.size() ? c[i] : 0.0;
 }
 
 int fratf1_dof(const Model& m, int appendix_b) {
@@ -46,15 +33,15 @@ int fratf1_dof(const Model& m, int appendix_b) {
 }
 
 namespace {
-double at(const std::vector<double>& v, int i) {
+double at(std::span<const double> v, int i) {
   return (i >= 0 && static_cast<std::size_t>(i) < v.size()) ? v[static_cast<std::size_t>(i)] : 0.0;
 }
 }  // namespace
 
-double disp(const Model&, const Frame& f, int dof) { return dof > 0 ? at(f.y, Model::disp(dof - 1)) : 0.0; }
-double vel(const Model&, const Frame& f, int dof) { return dof > 0 ? at(f.y, Model::vel(dof - 1)) : 0.0; }
-double acc(const Model&, const Frame& f, int dof) { return dof > 0 ? at(f.ydot, Model::vel(dof - 1)) : 0.0; }
-double spring_force(const Model&, const Frame& f, int spring) { return at(f.force, spring - 1); }
-double zi(const Frame& f, int i) { return at(f.zi, i - 1); }
+double disp(const Model&, const FrameView& f, int dof) { return dof > 0 ? at(f.y, Model::disp(dof - 1)) : 0.0; }
+double vel(const Model&, const FrameView& f, int dof) { return dof > 0 ? at(f.y, Model::vel(dof - 1)) : 0.0; }
+double acc(const Model&, const FrameView& f, int dof) { return dof > 0 ? at(f.ydot, Model::vel(dof - 1)) : 0.0; }
+double spring_force(const Model&, const FrameView& f, int spring) { return at(f.force, spring - 1); }
+double zi(const FrameView& f, int i) { return at(f.zi, i - 1); }
 
 }  // namespace frate::view

@@ -1,7 +1,7 @@
 #pragma once
-// The narrow view of a Model and a Frame that output channels use: DOF values by
-// Appendix B number, spring forces by Section 4.1 number, geometry, mode shape.
-// It is the only place where the observers depend on the model's layout.
+// The narrow view of a Model and a frame that output channels use: DOF values by
+// Appendix B number, spring forces by Section 4.1 number, the profile's constants.
+// Geometry and kinematics are the vehicle's own (src/vehicles/<program>/).
 
 #include "frate/input.hpp"
 #include "frate/results.hpp"
@@ -15,28 +15,21 @@ namespace frate::view {
 /// FRATX1 DOF numbers of Appendix B (1-based).
 enum Dof : int { X1 = 1, X2, X3, Z1, Z2, Z3, PHI1, PHI2, PHI3, THETA, ALPHA, ETA1 };
 
-const Input& input(const Model& m);
 double gravity(const Model& m);       // in/s^2
 double deg_per_rad(const Model& m);   // 57.296 in compat 1981, 180/pi otherwise
 
 /// DOF number of lading i (1..4) component c (0 = Z, 1 = X, 2 = phi); 0 when absent.
 int lading_dof(const Model& m, int lading, int component);
 
-/// Torsion / modal coefficient COEF(k) of mode 1 (FRATX1 Table 4-6), 1-based.
-double coef(const Model& m, int k);
-
-/// FRATF1 modal coefficient COEF(loc, mode) of Table 5-8 (1-based), 0 beyond NMODES.
-double modal_coef(const Model& m, int loc, int mode);
-
 /// The model's DOF number (1-based) of FRATF1's Appendix B DOF `appendix_b` (1..31);
 /// 0 when the configuration (NMAS) does not have it.
 int fratf1_dof(const Model& m, int appendix_b);
 
 // values of a frame; dof is 1-based, 0 gives 0
-double disp(const Model& m, const Frame& f, int dof);
-double vel(const Model& m, const Frame& f, int dof);
-double acc(const Model& m, const Frame& f, int dof);
-double spring_force(const Model& m, const Frame& f, int spring);  // F(spring), 1-based
-double zi(const Frame& f, int i);                                 // ZI(i), 1-based
+double disp(const Model& m, const FrameView& f, int dof);
+double vel(const Model& m, const FrameView& f, int dof);
+double acc(const Model& m, const FrameView& f, int dof);
+double spring_force(const Model& m, const FrameView& f, int spring);  // F(spring), 1-based
+double zi(const FrameView& f, int i);                                 // ZI(i), 1-based
 
 }  // namespace frate::view

@@ -55,7 +55,7 @@ void mode_shape(std::string& out, const Model& m) {
   out += "7 - 12 ARE Z DEFLECTIONS, INCHES\n";
   out += "13 - 18 ARE X DEFLECTIONS, INCHES\n";
   out += "ORDER: TRUCK B, TRUCK A, LADING 1, LADING 2, LADING 3, LADING 4\n\n";
-  for (double c : m.torsion_coef) out += fmt::format("{:<12}{:<8}{:<8}{:<8}{:<8}\n", e_0p(c), "0.", "0.", "0.", "0.");
+  for (double c : m.vehicle->listed_mode_shape()) out += fmt::format("{:<12}{:<8}{:<8}{:<8}{:<8}\n", e_0p(c), "0.", "0.", "0.", "0.");
   out += "\n";
 }
 
@@ -88,7 +88,7 @@ void separations(std::string& out, const Results& r) {
   out += "\n";
 }
 
-void debug_block(std::string& out, const Model& m, const Frame& f) {
+void debug_block(std::string& out, const Model& m, const FrameView& f) {
   const bool acc_zero = m.compat.acc_column_zero;
   auto acc = [&](int dof) {
     if (acc_zero) return 0.0;
@@ -121,10 +121,10 @@ void debug_block(std::string& out, const Model& m, const Frame& f) {
 
 std::string run_listing(const Model& m, const Results& r) {
   std::string out;
-  if (m.program == Program::FRATX1) mode_shape(out, m);
+  if (!m.vehicle->listed_mode_shape().empty()) mode_shape(out, m);
   deflections(out, r);
   separations(out, r);
-  for (const Frame& f : r.debug) debug_block(out, m, f);
+  for (const FrameView f : r.debug) debug_block(out, m, f);
   if (r.failure)
     out += fmt::format("RUN STOPPED AT TIME = {}: {} ({})\n", time_str(r.failure->t), r.failure->message,
                        r.failure->dof);

@@ -13,14 +13,14 @@ TimeHistory tabulate(const Model& model, const Results& results,
                      const std::vector<const Channel*>& channels) {
   TimeHistory th;
   th.t.reserve(results.history.size());
-  for (const Frame& f : results.history) th.t.push_back(f.t);
+  for (const FrameView f : results.history) th.t.push_back(f.t);
   th.series.reserve(channels.size());
   for (const Channel* ch : channels) {
     ChannelSeries s;
     s.channel = ch;
     s.values.reserve(results.history.size());
     double sum2 = 0.0, peak = -1.0;
-    for (const Frame& f : results.history) {
+    for (const FrameView f : results.history) {
       const double v = ch->value(model, f);
       s.values.push_back(v);
       sum2 += v * v;

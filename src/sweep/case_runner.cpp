@@ -1,6 +1,7 @@
 // One case of a study: the base deck with the case's values, run in the
 // study's fidelity, reduced to its metrics.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -9,19 +10,13 @@
 #include "frate/errors.hpp"
 #include "frate/sweep.hpp"
 
-// The simulation engine is written alongside this file; until its headers are
-// in the tree, the runner reports that it is missing instead of breaking the build.
-#if __has_include("frate/model.hpp") && __has_include("frate/run.hpp")
-#define FRATE_SWEEP_HAVE_ENGINE 1
 #include "frate/channels.hpp"
 #include "frate/model.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 #include "frate/variables.hpp"
-#endif
 
 namespace frate {
-
-#if defined(FRATE_SWEEP_HAVE_ENGINE)
 
 namespace {
 
@@ -59,20 +54,9 @@ void check_name(const Input& base, const Study& study, const std::string& group,
 
 // the wheel loads at the static state (velocities zero, no excitation)
 std::vector<double> static_wheel_loads(const Model& model, const std::vector<const Channel*>& wheels) {
-  const State s = static_equilibrium(model);
-  Workspace ws(model);
-  ws.statics = true;
-  std::vector<double> ydot(static_cast<std::size_t>(model.n_state()), 0.0);
-  derivatives(model, s.slip, 0.0, s.y.data(), ydot.data(), ws);
-  Frame f;
-  f.t = 0.0;
-  f.y = s.y;
-  f.ydot = ydot;
-  f.force = ws.force;
-  f.zi.assign(ws.zi.begin(), ws.zi.end());
-  f.zid.assign(ws.zid.begin(), ws.zid.end());
+  const StaticFrame f = static_frame(model, static_equilibrium(model));
   std::vector<double> out;
-  for (const Channel* ch : wheels) out.push_back(ch->value(model, f));
+  for (const Channel* ch : wheels) out.push_back(ch->value(model, f.view()));
   return out;
 }
 
@@ -142,17 +126,20 @@ CaseRunner make_case_runner(const Input& base, const Study& study) {
   return [base, study, channels, wheels, profile](const Case& c) -> std::vector<double> {
     const Input in = case_input(base, study, c);
     const Model model = build_model(in, profile);
-    const Results res = run(model, default_run_options(in));
+    // a study's metrics sample every IPRINT steps, finer than the listing's NPRINT
+    RunOptions options = run_options(in);
+    options.print_every_steps = std::max(1, in.contrl.iprint);
+    const Results res = run(model, options);
     if (res.failure) throw NumericalError(res.failure->t, res.failure->dof, res.failure->message);
 
     RunDigest d;
     d.separations = static_cast<int>(res.separations.size());
     const double t0 = in.contrl.startm - 1e-9, t1 = in.contrl.stoptm + 1e-9;
-    auto in_window = [&](const Frame& f) { return f.t >= t0 && f.t <= t1; };
+    auto in_window = [&](const FrameView& f) { return f.t >= t0 && f.t <= t1; };
     for (const Channel* ch : channels) {
       std::vector<double> v;
       v.reserve(res.history.size());
-      for (const Frame& f : res.history)
+      for (const FrameView f : res.history)
         if (in_window(f)) v.push_back(ch->value(model, f));
       d.channel_values.push_back(std::move(v));
     }
@@ -160,7 +147,7 @@ CaseRunner make_case_runner(const Input& base, const Study& study) {
       d.wheel_static = static_wheel_loads(model, wheels);
       for (const Channel* ch : wheels) {
         std::vector<double> v;
-        for (const Frame& f : res.history)
+        for (const FrameView f : res.history)
           if (in_window(f)) v.push_back(ch->value(model, f));
         d.wheel_loads.push_back(std::move(v));
       }
@@ -168,25 +155,5 @@ CaseRunner make_case_runner(const Input& base, const Study& study) {
     return compute_metrics(study, d);
   };
 }
-
-#else
-
-Input case_input(const Input&, const Study&, const Case&) {
-  throw Error("frate was built without the simulation engine (frate/model.hpp, frate/run.hpp)");
-}
-
-std::vector<MetricInfo> describe_metrics(const Study& study, Program) {
-  std::vector<MetricInfo> out;
-  for (const MetricSpec& m : study.metrics) out.push_back({m.name(), m.name(), "-", ""});
-  return out;
-}
-
-CaseRunner make_case_runner(const Input&, const Study&) {
-  return [](const Case&) -> std::vector<double> {
-    throw Error("frate was built without the simulation engine (frate/model.hpp, frate/run.hpp)");
-  };
-}
-
-#endif
 
 }  // namespace frate

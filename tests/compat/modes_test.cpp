@@ -13,6 +13,7 @@
 #include "frate/model.hpp"
 #include "frate/output.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 
 namespace {
 
@@ -24,7 +25,7 @@ Peaks peaks(frate::Fidelity fid) {
   frate::Input in = frate::read_input(FRATE_SOURCE_DIR "/examples/fradx1.nml", frate::Program::FRATX1);
   in.contrl.iplot.assign(15, 1);
   const frate::Model model = frate::build_model(in, frate::compat_profile(fid, in.program));
-  frate::RunOptions opt = frate::default_run_options(in);
+  frate::RunOptions opt = frate::run_options(in);
   opt.print_every_steps = 1;  // every step, so that peaks are not sampled away
   opt.debug_frames = false;
   const frate::Results res = frate::run(model, opt);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 #include "model/fixtures.hpp"
 
 namespace {
@@ -35,7 +36,7 @@ long allocations_of_a_run(const Model& m, const RunOptions& o) {
 TEST(EngineAllocation, TheLoopAllocatesNothing) {
   for (Fidelity fid : {Fidelity::documented, Fidelity::compat1981}) {
     Input in = testing::fratx1_example();
-    RunOptions o = default_run_options(in);
+    RunOptions o = run_options(in);
     o.debug_frames = false;
     o.store_from_s = 1e9;  // store nothing
     in.contrl.stoptm = 1.0;

@@ -8,11 +8,13 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/rk4.hpp"
+#include "frate/rk4.hpp"
 #include "frate/listing.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 #include "model/fixtures.hpp"
-#include "model/model_core.hpp"
+#include "frate/simulator.hpp"
+#include "support/vehicles.hpp"
 
 namespace frate {
 namespace {
@@ -74,14 +76,12 @@ double energy_drift(const Input& in, double h, double t_end, double* e_kick = nu
   s.y[Model::vel(m.lading_x(0))] = 0.2;
   const double e0 = energy(m, s).total();
   if (e_kick) *e_kick = e0 - e_static;
-  Workspace ws(m);
-  Rk4 rk(m.n_state());
-  auto sys = [&](double t, const double* y, double* d) { derivatives(m, s.slip, t, y, d, ws); };
+  Simulator sim(m, s);
   double drift = 0.0;
   const long n = std::lround(t_end / h);
   for (long i = 0; i < n; ++i) {
-    rk.step(sys, i * h, s.y.data(), h);
-    drift = std::max(drift, std::abs(energy(m, s).total() - e0));
+    sim.step();
+    drift = std::max(drift, std::abs(energy(m, sim.state(), sim.time()).total() - e0));
   }
   return drift;
 }
@@ -105,18 +105,13 @@ TEST(EngineEnergy, DampersOnlyDissipate) {
   s.y[Model::vel(m.dof.z_c)] = 2.0;  // enough to slip the friction snubbers
   s.y[Model::vel(m.dof.phi_c)] = 0.01;
   s.y[Model::vel(m.dof.x_b)] = 1.0;
-  Workspace ws(m);
-  Rk4 rk(m.n_state());
-  std::vector<double> k1(m.n_state());
-  auto sys = [&](double t, const double* y, double* d) { derivatives(m, s.slip, t, y, d, ws); };
+  Simulator sim(m, s);
   double e_prev = energy(m, s).total();
   const double e_start = e_prev;
   double worst_rise = 0.0;
   for (long i = 0; i < 1000; ++i) {
-    rk.step(sys, i * 0.001, s.y.data(), 0.001);
-    derivatives(m, s.slip, (i + 1) * 0.001, s.y.data(), k1.data(), ws);
-    s.slip = ws.slip_next;
-    const double e = energy(m, s).total();
+    sim.step();
+    const double e = energy(m, sim.state(), sim.time()).total();
     worst_rise = std::max(worst_rise, e - e_prev);
     e_prev = e;
   }
@@ -134,7 +129,7 @@ TEST(EngineSeparation, LargeRollInputLiftsAWheelAndIsListed) {
   in.contrl.stoptm = 6.0;
   in.contrl.debug = false;
   const Model m = build_model(in, documented);
-  const Results r = run(m, default_run_options(in));
+  const Results r = run(m, run_options(in));
   ASSERT_FALSE(r.failure.has_value());
   ASSERT_FALSE(r.separations.empty());
   const int first = r.separations.front().spring;
@@ -147,7 +142,7 @@ TEST(EngineSeparation, LargeRollInputLiftsAWheelAndIsListed) {
 TEST(EngineSeparation, TheExampleHasNone) {
   Input in = testing::fratx1_example();
   in.contrl.stoptm = 2.0;
-  const Results r = run(in, documented, default_run_options(in));
+  const Results r = run(in, documented, run_options(in));
   EXPECT_TRUE(r.separations.empty());
 }
 
@@ -155,7 +150,7 @@ TEST(EngineBlowup, UnstableStepStopsWithTimeAndDofAndKeepsTheHistory) {
   Input in = testing::fratx1_example();
   in.contrl.deltat = 0.05;  // far beyond RK4's stability limit for the wheel modes
   in.contrl.stoptm = 20.0;
-  RunOptions o = default_run_options(in);
+  RunOptions o = run_options(in);
   o.print_every_steps = 1;
   o.store_from_s = 0.0;
   const Results r = run(in, documented, o);
@@ -172,13 +167,19 @@ TEST(EngineRun, StoresThePrintScheduleAndTheDebugWindow) {
   Input in = testing::fratx1_example();
   in.contrl.stoptm = 1.0;
   in.contrl.startm = 0.5;
-  const Results r = run(in, documented, default_run_options(in));
+  const Results r = run(in, documented, run_options(in));
   EXPECT_EQ(r.steps, 200);
-  // every IPRINT = 2 steps from 0.5 to 1.0 s: 51 frames; DEBUG 0..0.01: 3 frames
-  ASSERT_EQ(r.history.size(), 51u);
+  // every NPRINT = IPRINT·IFQ = 2·10 steps from 0.5 to 1.0 s: 6 frames; DEBUG 0..0.01: 3 frames
+  ASSERT_EQ(r.history.size(), 6u);
   EXPECT_NEAR(r.history.front().t, 0.5, 1e-12);
   EXPECT_NEAR(r.history.back().t, 1.0, 1e-12);
-  EXPECT_NEAR(r.history[1].t - r.history[0].t, 0.01, 1e-12);
+  EXPECT_NEAR(r.history[1].t - r.history[0].t, 0.1, 1e-12);
+  // the blocks are contiguous and row-major: frame i's state is row i
+  EXPECT_EQ(r.history.state().size(), 6u * static_cast<std::size_t>(r.history.n_state()));
+  EXPECT_EQ(r.history[2].y.data(), r.history.state().data() + 2 * r.history.n_state());
+  EXPECT_EQ(r.state_names[1], "X1");
+  EXPECT_EQ(r.state_names[0], "X1'");
+  EXPECT_EQ(r.input_names[6], "ZI'(1)");
   ASSERT_EQ(r.debug.size(), 3u);
   EXPECT_EQ(r.debug[0].t, 0.0);
 }
@@ -202,16 +203,16 @@ TEST(EngineRocking, SideBearingContactAndCentrePlateLiftStayBounded) {
   in.contrl.debug = false;
   for (Fidelity fid : {Fidelity::documented, Fidelity::compat1981}) {
     const Model m = build_model(in, compat_profile(fid, Program::FRATX1));
-    RunOptions o = default_run_options(in);
+    RunOptions o = run_options(in);
     o.store_from_s = 0.0;
     o.print_every_steps = 1;
     const Results r = run(m, o);
     ASSERT_FALSE(r.failure.has_value());
-    const double mcpl = m.core->truck[0].roll.mcpl;
+    const double mcpl = test::core(m).truck[0].roll.mcpl;
     bool contact = false, lifted = false;
-    for (const Frame& f : r.history) {
+    for (const FrameView f : r.history) {
       const double d6 = f.y[Model::disp(m.dof.phi_b)] - f.y[Model::disp(m.dof.phi_c)] -
-                        m.torsion_coef[0] * f.y[Model::disp(m.dof.eta)];
+                        test::fratx1(m).mode().coef[0] * f.y[Model::disp(m.dof.eta)];
       contact |= std::abs(d6) > in.vehic.gapb;
       lifted |= std::abs(f.force[5]) >= mcpl * (1 - 1e-12);
       EXPECT_LE(std::abs(f.force[5]), mcpl * (1 + 1e-12));
@@ -252,17 +253,12 @@ std::array<double, 3> fratf1_energy_run(bool dampers, double h, double t_end) {
   s.y[Model::vel(m.dof.x_tandem[0])] = 0.3;
   s.y[Model::vel(m.dof.eta + 1)] = 0.2;
   const double e0 = energy(m, s).total();
-  Workspace ws(m);
-  Rk4 rk(m.n_state());
-  std::vector<double> k1(m.n_state());
-  auto sys = [&](double t, const double* y, double* d) { derivatives(m, s.slip, t, y, d, ws); };
+  Simulator sim(m, s);
   double drift = 0.0, rise = 0.0, prev = e0;
   const long n = std::lround(t_end / h);
   for (long i = 0; i < n; ++i) {
-    rk.step(sys, i * h, s.y.data(), h);
-    derivatives(m, s.slip, (i + 1) * h, s.y.data(), k1.data(), ws);
-    s.slip = ws.slip_next;
-    const double e = energy(m, s).total();
+    sim.step();
+    const double e = energy(m, sim.state(), sim.time()).total();
     drift = std::max(drift, std::abs(e - e0));
     rise = std::max(rise, e - prev);
     prev = e;

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/rk4.hpp"
+#include "frate/rk4.hpp"
 #include "frate/run.hpp"
 #include "model/fixtures.hpp"
 
@@ -56,9 +56,11 @@ std::vector<double> car_state(double h) {
   s.y[Model::vel(m.dof.z_c)] = 0.05;
   s.y[Model::vel(m.dof.phi_c)] = 0.0005;
   s.y[Model::vel(m.dof.x_b)] = 0.05;
+  // the RK4 stepper alone, on the model's pure derivative with the memory held fixed
   Workspace ws(m);
   Rk4 rk(m.n_state());
-  auto sys = [&](double t, const double* y, double* d) { derivatives(m, s.slip, t, y, d, ws); };
+  const Memory mem = s.memory();
+  auto sys = [&](double t, const double* y, double* d) { derivatives(m, mem, t, y, d, ws); };
   for (long i = 0; i < m.n_steps; ++i) rk.step(sys, i * h, s.y.data(), h);
   return s.y;
 }

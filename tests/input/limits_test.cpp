@@ -6,6 +6,7 @@
 #include "frate/compat.hpp"
 #include "frate/errors.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 #include "input/deck_util.hpp"
 
 namespace {
@@ -29,16 +30,30 @@ TEST(InputLimits, ScheduleThatCannotBeStoredIsAnInputError) {
   frate::Input in = frate::parse_input(x1_deck(), "deck.nml");
   in.contrl.startm = 0.0;
   in.contrl.stoptm = 10001.0;  // 2,000,200 steps, every one stored
-  const frate::CompatProfile cp = frate::compat_profile(frate::Fidelity::documented, in.program);
-  frate::RunOptions o = frate::default_run_options(in);
-  o.print_every_steps = 1;
+  in.contrl.iprint = 1;
+  in.excit.fq = 20.0;  // IFQ = 1: NPRINT = 1
   try {
-    (void)frate::run(in, cp, o);
+    (void)frate::run_options(in);
     FAIL() << "expected an InputError";
   } catch (const frate::InputError& e) {
     EXPECT_STREQ(e.what(),
                  "deck.nml: group CONTRL, variable IPRINT: the run would store 2000201 frames, more than the "
                  "2000000 frate keeps in memory; raise IPRINT or STARTM, or shorten the DEBUG window");
+  }
+}
+
+TEST(InputLimits, TheEngineRefusesInItsOwnTerms) {
+  frate::Input in = frate::parse_input(x1_deck(), "deck.nml");
+  in.contrl.startm = 0.0;
+  in.contrl.stoptm = 10001.0;
+  const frate::CompatProfile cp = frate::compat_profile(frate::Fidelity::documented, in.program);
+  frate::RunOptions o = frate::run_options(in);
+  o.print_every_steps = 1;  // a caller's own schedule, past what a run keeps
+  try {
+    (void)frate::run(in, cp, o);
+    FAIL() << "expected a CapacityError";
+  } catch (const frate::CapacityError& e) {
+    EXPECT_STREQ(e.what(), "the run would store 2000201 frames, more than the 2000000 a run keeps in memory");
   }
 }
 

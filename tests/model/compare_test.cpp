@@ -16,6 +16,7 @@
 #include "frate/input.hpp"
 #include "frate/listing.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 #include "model/fixtures.hpp"
 
 namespace frate {
@@ -46,7 +47,7 @@ TEST(ModelCompare, Compat1981ReproducesTheManualsPrintedNumbers) {
   Input in = read_input(example_deck);
   in.contrl.stoptm = 0.02;  // the DEBUG window is 0..0.01
   const Model m = build_model(in, compat_profile(Fidelity::compat1981, Program::FRATX1));
-  const Results r = run(m, default_run_options(in));
+  const Results r = run(m, run_options(in));
   ASSERT_FALSE(r.failure.has_value());
   const std::string listing = "INPUT PARAMETERS FOR FRATX1, RUN NO. .11\n\n" + run_listing(m, r);
   std::string summary;
@@ -61,12 +62,13 @@ TEST(ModelCompare, TheFixtureIsTheExampleDeck) {
   Input fix = testing::fratx1_example();
   deck.contrl.stoptm = fix.contrl.stoptm = 0.05;
   const CompatProfile cp = compat_profile(Fidelity::compat1981, Program::FRATX1);
-  const Results a = run(deck, cp, default_run_options(deck));
-  const Results b = run(fix, cp, default_run_options(fix));
+  const Results a = run(deck, cp, run_options(deck));
+  const Results b = run(fix, cp, run_options(fix));
   ASSERT_EQ(a.debug.size(), b.debug.size());
   for (std::size_t i = 0; i < a.debug.size(); ++i) {
-    EXPECT_EQ(a.debug[i].y, b.debug[i].y);
-    EXPECT_EQ(a.debug[i].force, b.debug[i].force);
+    const frate::FrameView fa = a.debug[i], fb = b.debug[i];
+    EXPECT_TRUE(std::equal(fa.y.begin(), fa.y.end(), fb.y.begin(), fb.y.end()));
+    EXPECT_TRUE(std::equal(fa.force.begin(), fa.force.end(), fb.force.begin(), fb.force.end()));
   }
 }
 
@@ -77,7 +79,7 @@ struct Peaks {
 
 Peaks peaks_of(const Model& m, const Results& r) {
   Peaks p;
-  for (const Frame& f : r.history) {
+  for (const FrameView f : r.history) {
     for (int k : {0, 2, 6, 8}) {
       p.wheel_min = std::min(p.wheel_min, f.force[k]);
       p.wheel_max = std::max(p.wheel_max, f.force[k]);
@@ -95,7 +97,7 @@ TEST(ModelCompare, DifferenceBetweenTheModesOnTheExample) {
   int i = 0;
   for (Fidelity fid : {Fidelity::compat1981, Fidelity::documented}) {
     const Model m = build_model(in, compat_profile(fid, Program::FRATX1));
-    const Results r = run(m, default_run_options(in));
+    const Results r = run(m, run_options(in));
     ASSERT_FALSE(r.failure.has_value());
     ASSERT_FALSE(r.history.empty());
     p[i++] = peaks_of(m, r);
@@ -119,7 +121,7 @@ TEST(ModelCompare, DocumentedModeDiffersFromThePrintout) {
   Input in = read_input(example_deck);
   in.contrl.stoptm = 0.02;
   const Model m = build_model(in, compat_profile(Fidelity::documented, Program::FRATX1));
-  const Results r = run(m, default_run_options(in));
+  const Results r = run(m, run_options(in));
   ASSERT_FALSE(r.failure.has_value());
   const int ok = compare_score("INPUT PARAMETERS FOR FRATX1\n" + run_listing(m, r), "fratx1_doc");
   EXPECT_GT(ok, 0);

@@ -15,8 +15,9 @@
 
 #include "frate/listing.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 #include "model/fixtures.hpp"
-#include "model/model_core.hpp"
+#include "support/vehicles.hpp"
 
 namespace frate {
 namespace {
@@ -45,7 +46,7 @@ TEST(ModelFratf1, Compat1981ReproducesTheManualsPrintedNumbers) {
   Input in = read_input(f1_deck);
   in.contrl.stoptm = 0.02;
   const Model m = build_model(in, f1_compat);
-  const Results r = run(m, default_run_options(in));
+  const Results r = run(m, run_options(in));
   ASSERT_FALSE(r.failure.has_value());
   // 7 of 370 cannot agree: 3 misprints in the manual and 4 round-off residues of 1e-12 g
   EXPECT_GE(score("INPUT PARAMETERS FOR FRATF1\n" + run_listing(m, r), "fratf1_1981"), 363);
@@ -72,9 +73,10 @@ TEST(ModelFratf1, ClosedFormStaticsPrintTheInitialDeflections) {
 }
 
 double f1_weight(const Model& m) {
-  const ModelCore& c = *m.core;
+  const ModelCore& c = test::core(m);
+  const vehicles::FlatcarParams& f1 = test::fratf1(m).flatcar();
   double w = c.m3 * m.g;
-  for (int j = 0; j < c.n_trailers; ++j) w += (c.trailer[j].m_body + c.trailer[j].m_tandem) * m.g;
+  for (int j = 0; j < f1.n_trailers; ++j) w += (f1.trailer[j].m_body + f1.trailer[j].m_tandem) * m.g;
   for (int i = 0; i < c.n_lading; ++i) w += c.lading[i].m * m.g;
   return w;
 }
@@ -84,12 +86,12 @@ TEST(ModelFratf1, DocumentedStaticsForNmas357) {
                                  std::string(FRATE_SOURCE_DIR "/examples/fradf1_nmas3.nml")}) {
     const Input in = read_input(deck);
     const Model m = build_model(in, f1_doc);
-    EXPECT_EQ(m.n_trailers, in.vehic.nmas == 7 ? 2 : in.vehic.nmas == 5 ? 1 : 0) << deck;
+    EXPECT_EQ(test::fratf1(m).flatcar().n_trailers, in.vehic.nmas == 7 ? 2 : in.vehic.nmas == 5 ? 1 : 0) << deck;
     const State s = static_equilibrium(m);
     EXPECT_LT(static_residual(m, s), 1e-9 * f1_weight(m)) << deck;
     Input short_run = in;
     short_run.contrl.stoptm = 1.0;
-    const Results r = run(short_run, f1_doc, default_run_options(short_run));
+    const Results r = run(short_run, f1_doc, run_options(short_run));
     EXPECT_FALSE(r.failure.has_value()) << deck;
     EXPECT_EQ(r.steps, 200) << deck;
   }
@@ -112,13 +114,13 @@ TEST(ModelFratf1, EmptyFlatcarAndOneTrailerLoadTheTrucksAsTheyShould) {
 TEST(ModelFratf1, TheTruckIsTheFratx1TruckWithTheFratf1Switches) {
   const Model f = build_model(read_input(f1_deck), f1_compat);
   const Model fd = build_model(read_input(f1_deck), f1_doc);
-  const auto& t = f.core->truck[0];
+  const auto& t = test::core(f).truck[0];
   EXPECT_EQ(t.wheel_left.c, 300.0);              // C(1) acts in FRATF1 1981
   EXPECT_EQ(t.lateral_suspension.c, 400.0);      // C(5)
   EXPECT_DOUBLE_EQ(t.f5_roll_lever, 8.0 + 4.5);  // H/2 + HTRK/2 (1981)
   EXPECT_FALSE(t.wheel_damper_sees_rail_rate);
-  EXPECT_DOUBLE_EQ(fd.core->truck[0].f5_roll_lever, 4.5);  // documented: HTRK/2
-  EXPECT_TRUE(fd.core->truck[0].wheel_damper_sees_rail_rate);
+  EXPECT_DOUBLE_EQ(test::core(fd).truck[0].f5_roll_lever, 4.5);  // documented: HTRK/2
+  EXPECT_TRUE(test::core(fd).truck[0].wheel_damper_sees_rail_rate);
   EXPECT_NEAR(t.roll.mcpl, 82769.4 * 25.0, 1.0 * 25.0);  // MCPL = F4·R(10)/2, trailers included
 }
 
@@ -134,9 +136,9 @@ std::vector<std::vector<double>> stiffness(const Model& m) {
     const double h = 1e-6;
     y = s0.y;
     y[Model::disp(c)] += h;
-    derivatives(m, s0.slip, 0.0, y.data(), dp.data(), ws);
+    derivatives(m, s0.memory(), 0.0, y.data(), dp.data(), ws);
     y[Model::disp(c)] -= 2 * h;
-    derivatives(m, s0.slip, 0.0, y.data(), dm.data(), ws);
+    derivatives(m, s0.memory(), 0.0, y.data(), dm.data(), ws);
     for (int r = 0; r < n; ++r) j[r][c] = -m.mass[r] * (dp[2 * r] - dm[2 * r]) / (2 * h);
   }
   return j;
@@ -189,10 +191,10 @@ TEST(ModelFratf1, DifferenceBetweenTheModesOnTheExample) {
   int i = 0;
   for (const CompatProfile& cp : {f1_compat, f1_doc}) {
     const Model m = build_model(in, cp);
-    const Results r = run(m, default_run_options(in));
+    const Results r = run(m, run_options(in));
     ASSERT_FALSE(r.failure.has_value());
     ASSERT_FALSE(r.history.empty());
-    for (const Frame& f : r.history) {
+    for (const FrameView f : r.history) {
       for (int k : {0, 2, 6, 8}) {
         p[i].wheel_min = std::min(p[i].wheel_min, f.force[k]);
         p[i].wheel_max = std::max(p[i].wheel_max, f.force[k]);

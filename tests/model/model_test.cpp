@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -9,9 +10,11 @@
 #include "frate/errors.hpp"
 #include "frate/listing.hpp"
 #include "frate/run.hpp"
+#include "frate/simulator.hpp"
+#include "frate/run_options.hpp"
 #include "model/fixtures.hpp"
-#include "model/model_core.hpp"
-#include "engine/rk4.hpp"
+#include "support/vehicles.hpp"
+#include "frate/rk4.hpp"
 
 namespace frate {
 namespace {
@@ -27,14 +30,14 @@ constexpr std::array<double, 18> printed_mode = {
 
 TEST(ModelTorsion, Table46ReproducesThePrintedModeShape) {
   const Model m = build_model(testing::fratx1_example(), compat);
-  for (int k = 0; k < 18; ++k) EXPECT_NEAR(m.torsion_coef[k], printed_mode[k], 3e-5 * std::abs(printed_mode[k])) << k + 1;
+  for (int k = 0; k < 18; ++k) EXPECT_NEAR(test::fratx1(m).mode().coef[k], printed_mode[k], 3e-5 * std::abs(printed_mode[k])) << k + 1;
 }
 
 TEST(ModelTorsion, ModeShapeIsTheSameInBothModes) {
   const Model a = build_model(testing::fratx1_example(), compat);
   const Model b = build_model(testing::fratx1_example(), documented);
-  EXPECT_EQ(a.torsion_coef, b.torsion_coef);
-  EXPECT_NEAR(a.omega[0], 2.0 * M_PI * 5.0, 1e-12);
+  EXPECT_EQ(test::fratx1(a).mode().coef, test::fratx1(b).mode().coef);
+  EXPECT_NEAR(test::fratx1(a).mode().omega, 2.0 * M_PI * 5.0, 1e-12);
 }
 
 TEST(ModelStatics, Compat1981ReproducesThePrintedInitialDeflections) {
@@ -84,26 +87,26 @@ TEST(ModelCompat, DampersC1ToC5AreDroppedOnlyInFratx1Compat) {
   const Input in = testing::fratx1_example();
   const Model a = build_model(in, compat);
   const Model b = build_model(in, documented);
-  EXPECT_EQ(a.core->truck[0].wheel_left.c, 0.0);
-  EXPECT_EQ(a.core->truck[0].lateral_suspension.c, 0.0);
-  EXPECT_EQ(a.core->truck[1].vertical.c, 0.0);
-  EXPECT_EQ(a.core->truck[0].roll.c, 0.6e6);  // C(6) acts in both
-  EXPECT_EQ(b.core->truck[0].wheel_left.c, 300.0);
-  EXPECT_EQ(b.core->truck[1].lateral.c, 1100.0);
-  EXPECT_EQ(b.core->truck[0].vertical.c, 450.0);
+  EXPECT_EQ(test::core(a).truck[0].wheel_left.c, 0.0);
+  EXPECT_EQ(test::core(a).truck[0].lateral_suspension.c, 0.0);
+  EXPECT_EQ(test::core(a).truck[1].vertical.c, 0.0);
+  EXPECT_EQ(test::core(a).truck[0].roll.c, 0.6e6);  // C(6) acts in both
+  EXPECT_EQ(test::core(b).truck[0].wheel_left.c, 300.0);
+  EXPECT_EQ(test::core(b).truck[1].lateral.c, 1100.0);
+  EXPECT_EQ(test::core(b).truck[0].vertical.c, 450.0);
   // the snubber constants of Table 4-2
-  EXPECT_EQ(b.core->truck[0].vertical.snubber.ks, 2.0e5);
-  EXPECT_EQ(b.core->truck[0].vertical.snubber.mfs, 4000.0);
-  EXPECT_NEAR(b.core->truck[0].roll.snubber.mfs, 2000.0 * 79.0 / 2.0, 1e-9);
-  EXPECT_NEAR(b.core->truck[0].roll.snubber.ks, 1.0e5 * 39.5 * 39.5, 1e-6);
-  EXPECT_NEAR(b.core->truck[0].roll.mcpl, 72400.0 * 25.0, 0.05 * 72400.0 * 25.0);
+  EXPECT_EQ(test::core(b).truck[0].vertical.snubber.ks, 2.0e5);
+  EXPECT_EQ(test::core(b).truck[0].vertical.snubber.mfs, 4000.0);
+  EXPECT_NEAR(test::core(b).truck[0].roll.snubber.mfs, 2000.0 * 79.0 / 2.0, 1e-9);
+  EXPECT_NEAR(test::core(b).truck[0].roll.snubber.ks, 1.0e5 * 39.5 * 39.5, 1e-6);
+  EXPECT_NEAR(test::core(b).truck[0].roll.mcpl, 72400.0 * 25.0, 0.05 * 72400.0 * 25.0);
 }
 
 TEST(ModelCompat, TheFirstStepQuirkZeroesTheT0RollAndLadingForces) {
   Input in = testing::fratx1_example();
   in.contrl.stoptm = 0.01;
-  const Results rc = run(in, compat, default_run_options(in));
-  const Results rd = run(in, documented, default_run_options(in));
+  const Results rc = run(in, compat, run_options(in));
+  const Results rd = run(in, documented, run_options(in));
   ASSERT_FALSE(rc.debug.empty());
   ASSERT_FALSE(rd.debug.empty());
   EXPECT_EQ(rc.debug[0].force[5], 0.0);   // F6 printed 0 at t = 0
@@ -114,7 +117,7 @@ TEST(ModelCompat, TheFirstStepQuirkZeroesTheT0RollAndLadingForces) {
   EXPECT_LT(rd.debug[0].force[5], -100.0);
   Input level = in;
   level.excit.recsin = false;  // the example's rail input is not zero at t = 0
-  const Results rl = run(level, documented, default_run_options(level));
+  const Results rl = run(level, documented, run_options(level));
   for (int k = 0; k < 24; ++k) EXPECT_NEAR(rl.debug[0].ydot[Model::vel(k)], 0.0, 1e-9) << k;
   EXPECT_NEAR(rc.debug[0].ydot[Model::vel(11)], -0.93865, 5e-5);  // ETADD(0)
 }
@@ -162,18 +165,16 @@ TEST(ModelLading, RingsAtItsNaturalFrequencyAndDecaysPerItsDamping) {
   const int iz = m.lading_z(0);
   const double z0 = s.y[Model::disp(iz)];
   s.y[Model::disp(iz)] += 0.01;
-  Workspace ws(m);
-  std::vector<double> k1(m.n_state());
-  auto sys = [&](double t, const double* y, double* d) { derivatives(m, s.slip, t, y, d, ws); };
-  Rk4 rk(m.n_state());
+  // the heavy carbody sags by 1e8 in under its own weight: no blow-up limit
+  Simulator sim(m, s, std::numeric_limits<double>::infinity());
   double prev = 0.01, t_cross_first = -1, t_cross_last = -1;
   int crossings = 0;
   std::vector<double> peaks;
   double last = 0.01, before = 0.01;
   const double h = m.deltat;
   for (int i = 0; i < 4000; ++i) {
-    rk.step(sys, i * h, s.y.data(), h);
-    const double z = s.y[Model::disp(iz)] - z0;
+    sim.step();
+    const double z = sim.state().y[Model::disp(iz)] - z0;
     if (prev < 0.0 && z >= 0.0) {  // upward zero crossings
       const double tc = i * h + h * (-prev) / (z - prev);
       if (crossings == 0) t_cross_first = tc;
@@ -202,7 +203,7 @@ TEST(ModelListing, PrintsTheBlocksInTheManualsLayout) {
   Input in = testing::fratx1_example();
   in.contrl.stoptm = 0.01;
   const Model m = build_model(in, compat);
-  const Results r = run(m, default_run_options(in));
+  const Results r = run(m, run_options(in));
   const std::string s = run_listing(m, r);
   EXPECT_NE(s.find("TORSION MODE SHAPE OF CARBODY"), std::string::npos);
   EXPECT_NE(s.find(".18965E-02"), std::string::npos);

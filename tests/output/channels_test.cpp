@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/vehicles.hpp"
+
 #include <cmath>
 #include <set>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include "frate/model.hpp"
 #include "frate/output.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 
 namespace {
 
@@ -33,7 +36,7 @@ const ExampleRun& example() {
     r.input.contrl.stoptm = 1.5;
     r.input.contrl.iplot.assign(15, 1);  // every group
     r.model = frate::build_model(r.input, frate::compat_profile(frate::Fidelity::documented, r.input.program));
-    frate::RunOptions opt = frate::default_run_options(r.input);
+    frate::RunOptions opt = frate::run_options(r.input);
     opt.print_every_steps = frate::print_interval_steps(r.input);
     r.results = frate::run(r.model, opt);
     std::vector<const frate::Channel*> all;
@@ -98,7 +101,7 @@ TEST(OutputChannels, InputsAndForcesAreTheStoredOnes) {
   const auto& m6 = series(r, "g04c4_centreplate_roll_moment_b_div25");
   const auto& roll = series(r, "g03c2_roll_truck_b");
   for (std::size_t i = 0; i < r.results.history.size(); ++i) {
-    const frate::Frame& f = r.results.history[i];
+    const frate::FrameView f = r.results.history[i];
     EXPECT_DOUBLE_EQ(cl.values[i], f.zi[2] - f.zi[0]);
     EXPECT_DOUBLE_EQ(f1.values[i], f.force[0]);
     EXPECT_DOUBLE_EQ(m6.values[i], f.force[5] / 25.0);
@@ -114,7 +117,7 @@ TEST(OutputChannels, LadingCornerAccelerationFollowsRigidBodyKinematics) {
   const int i = 1;  // lading 2
   double largest = 0.0;
   for (std::size_t n = 0; n < r.results.history.size(); ++n) {
-    const frate::Frame& f = r.results.history[n];
+    const frate::FrameView f = r.results.history[n];
     auto a = [&](int dof) { return f.ydot[frate::Model::vel(dof)]; };
     const double z = a(r.model.lading_z(i)) + v.bx * a(r.model.lading_phi(i)) + v.by * a(r.model.dof.theta);
     const double x = a(r.model.lading_x(i)) - v.bz * a(r.model.lading_phi(i)) + v.by * a(r.model.dof.alpha);
@@ -131,10 +134,10 @@ TEST(OutputChannels, CarbodyTopAndBottomDifferByTheRollLever) {
   const auto& top = series(r, "g11c2_x_carbody_top_b");
   const double h = r.input.vehic.h;
   for (std::size_t n = 0; n < r.results.history.size(); ++n) {
-    const frate::Frame& f = r.results.history[n];
+    const frate::FrameView f = r.results.history[n];
     const double phi = f.y[frate::Model::disp(r.model.dof.phi_c)];
     const double eta = f.y[frate::Model::disp(r.model.dof.eta)];
-    EXPECT_NEAR(bottom.values[n] - top.values[n], h * phi + 2.0 * r.model.torsion_coef[12] * eta, 1e-9);
+    EXPECT_NEAR(bottom.values[n] - top.values[n], h * phi + 2.0 * frate::test::fratx1(r.model).mode().coef[12] * eta, 1e-9);
   }
 }
 
@@ -196,7 +199,7 @@ TEST(OutputChannels, Fratf1PointsFollowTheStateAndTheModeShapes) {
   in.contrl.stoptm = 0.6;
   in.contrl.iplot.assign(20, 1);
   const frate::Model m = frate::build_model(in, frate::compat_profile(frate::Fidelity::documented, in.program));
-  frate::RunOptions opt = frate::default_run_options(in);
+  frate::RunOptions opt = frate::run_options(in);
   opt.print_every_steps = 4;
   const frate::Results res = frate::run(m, opt);
   ASSERT_FALSE(res.history.empty());
@@ -207,7 +210,7 @@ TEST(OutputChannels, Fratf1PointsFollowTheStateAndTheModeShapes) {
   const auto* lading3_x = frate::find_channel(frate::Program::FRATF1, "14.2");
   ASSERT_TRUE(centre_left && trailer_b_hitch && roll_body_a && lading3_x);
   double moved = 0.0;
-  for (const frate::Frame& f : res.history) {
+  for (const frate::FrameView f : res.history) {
     auto d = [&](int k) { return f.y[frate::Model::disp(k)]; };
     double modal = 0.0;
     for (int mode = 0; mode < m.n_modes; ++mode) modal += in.modal.coef[24 + 46 * mode] * d(m.dof.eta + mode);

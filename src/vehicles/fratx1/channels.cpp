@@ -7,111 +7,117 @@
 #include <array>
 
 #include "frate/channels.hpp"
-#include "output/channels_table.hpp"
+#include "frate/model.hpp"
 #include "output/model_view.hpp"
+#include "vehicles/fratx1/fratx1.hpp"
 
-namespace frate {
+namespace frate::vehicles {
 
 namespace {
 
 using namespace frate::view;
 
-const Vehic& veh(const Model& m) { return input(m).vehic; }
-double half_l(const Model& m) { return veh(m).l / 2.0; }
-double half_h(const Model& m) { return veh(m).h / 2.0; }
+// the geometry and the kinematics are the model's (fratx1.hpp), the ones the springs see
+const Fratx1& x1(const Model& m) { return static_cast<const Fratx1&>(*m.vehicle); }
+const ModelCore& core(const Model& m) { return x1(m).core(); }
+double half_h(const Model& m) { return core(m).h_half; }
+double coef(const Model& m, int k) { return x1(m).mode().coef[static_cast<std::size_t>(k - 1)]; }
+using Q = double (*)(const Model&, const FrameView&, int);
+auto reader(const Model& m, const FrameView& f, Q q) {
+  return [&m, &f, q](int k) { return q(m, f, k + 1); };
+}
 
 // carbody lateral displacement at a truck (side = +1 B, -1 A), bottom (z = -H/2,
 // the centre plate plane) or top (z = +H/2); the torsion mode adds COEF(13|14).eta
 // at the bottom and its mirror at the top
-double carbody_x(const Model& m, const Frame& f, int side, double z, double (*q)(const Model&, const Frame&, int)) {
+double carbody_x(const Model& m, const FrameView& f, int side, double z, Q q) {
   const double c = coef(m, side > 0 ? 13 : 14);
   const double modal = z < 0 ? c : -c;
-  return q(m, f, X3) - z * q(m, f, PHI3) + side * half_l(m) * q(m, f, ALPHA) + modal * q(m, f, ETA1);
+  return carbody_x_at(core(m), side > 0 ? 0 : 1, z, reader(m, f, q), modal * q(m, f, ETA1));
 }
 
-double carbody_z(const Model& m, const Frame& f, int side, double (*q)(const Model&, const Frame&, int)) {
-  return q(m, f, Z3) + side * half_l(m) * q(m, f, THETA) + coef(m, side > 0 ? 7 : 8) * q(m, f, ETA1);
+double carbody_z(const Model& m, const FrameView& f, int side, Q q) {
+  const int b = side > 0 ? 0 : 1;
+  return centre_plate_z(core(m), b, reader(m, f, q), x1(m).mode().c_z[b] * q(m, f, ETA1));
 }
 
 // group 1: vertical (Z) input motion
-double g1c1(const Model&, const Frame& f) { return zi(f, 1); }
-double g1c2(const Model&, const Frame& f) { return zi(f, 3) - zi(f, 1); }
-double g1c3(const Model&, const Frame& f) { return zi(f, 4); }
-double g1c4(const Model&, const Frame& f) { return zi(f, 6) - zi(f, 4); }
+double g1c1(const Model&, const FrameView& f) { return zi(f, 1); }
+double g1c2(const Model&, const FrameView& f) { return zi(f, 3) - zi(f, 1); }
+double g1c3(const Model&, const FrameView& f) { return zi(f, 4); }
+double g1c4(const Model&, const FrameView& f) { return zi(f, 6) - zi(f, 4); }
 // group 2: lateral (X) input motion
-double g2c1(const Model&, const Frame& f) { return zi(f, 2); }
-double g2c2(const Model& m, const Frame& f) { return disp(m, f, X1); }
-double g2c3(const Model&, const Frame& f) { return zi(f, 5); }
-double g2c4(const Model& m, const Frame& f) { return disp(m, f, X2); }
+double g2c1(const Model&, const FrameView& f) { return zi(f, 2); }
+double g2c2(const Model& m, const FrameView& f) { return disp(m, f, X1); }
+double g2c3(const Model&, const FrameView& f) { return zi(f, 5); }
+double g2c4(const Model& m, const FrameView& f) { return disp(m, f, X2); }
 // group 3: roll motions, degrees
-double g3c1(const Model& m, const Frame& f) { return (zi(f, 3) - zi(f, 1)) / veh(m).r[0] * deg_per_rad(m); }
-double g3c2(const Model& m, const Frame& f) { return disp(m, f, PHI1) * deg_per_rad(m); }
-double g3c3(const Model& m, const Frame& f) { return disp(m, f, PHI2) * deg_per_rad(m); }
-double g3c4(const Model& m, const Frame& f) { return disp(m, f, PHI3) * deg_per_rad(m); }
+double g3c1(const Model& m, const FrameView& f) {
+  return (zi(f, 3) - zi(f, 1)) / (2.0 * core(m).truck[0].half_wheel_span) * deg_per_rad(m);
+}
+double g3c2(const Model& m, const FrameView& f) { return disp(m, f, PHI1) * deg_per_rad(m); }
+double g3c3(const Model& m, const FrameView& f) { return disp(m, f, PHI2) * deg_per_rad(m); }
+double g3c4(const Model& m, const FrameView& f) { return disp(m, f, PHI3) * deg_per_rad(m); }
 // groups 4 and 5: wheel-rail forces; the roll moment at the centre plate / 25
-double g4c1(const Model& m, const Frame& f) { return spring_force(m, f, 1); }
-double g4c2(const Model& m, const Frame& f) { return spring_force(m, f, 2); }
-double g4c3(const Model& m, const Frame& f) { return spring_force(m, f, 3); }
-double g4c4(const Model& m, const Frame& f) { return spring_force(m, f, 6) / 25.0; }
-double g5c1(const Model& m, const Frame& f) { return spring_force(m, f, 7); }
-double g5c2(const Model& m, const Frame& f) { return spring_force(m, f, 8); }
-double g5c3(const Model& m, const Frame& f) { return spring_force(m, f, 9); }
-double g5c4(const Model& m, const Frame& f) { return spring_force(m, f, 12) / 25.0; }
+double g4c1(const Model& m, const FrameView& f) { return spring_force(m, f, 1); }
+double g4c2(const Model& m, const FrameView& f) { return spring_force(m, f, 2); }
+double g4c3(const Model& m, const FrameView& f) { return spring_force(m, f, 3); }
+double g4c4(const Model& m, const FrameView& f) { return spring_force(m, f, 6) / 25.0; }
+double g5c1(const Model& m, const FrameView& f) { return spring_force(m, f, 7); }
+double g5c2(const Model& m, const FrameView& f) { return spring_force(m, f, 8); }
+double g5c3(const Model& m, const FrameView& f) { return spring_force(m, f, 9); }
+double g5c4(const Model& m, const FrameView& f) { return spring_force(m, f, 12) / 25.0; }
 // group 6: vertical accelerations, g
-double g6c1(const Model& m, const Frame& f) { return acc(m, f, Z1) / gravity(m); }
-double g6c2(const Model& m, const Frame& f) { return acc(m, f, Z2) / gravity(m); }
-double g6c3(const Model& m, const Frame& f) { return carbody_z(m, f, +1, acc) / gravity(m); }
-double g6c4(const Model& m, const Frame& f) { return carbody_z(m, f, -1, acc) / gravity(m); }
+double g6c1(const Model& m, const FrameView& f) { return acc(m, f, Z1) / gravity(m); }
+double g6c2(const Model& m, const FrameView& f) { return acc(m, f, Z2) / gravity(m); }
+double g6c3(const Model& m, const FrameView& f) { return carbody_z(m, f, +1, acc) / gravity(m); }
+double g6c4(const Model& m, const FrameView& f) { return carbody_z(m, f, -1, acc) / gravity(m); }
 // group 7: lateral accelerations, g
-double g7c1(const Model& m, const Frame& f) { return acc(m, f, X1) / gravity(m); }
-double g7c2(const Model& m, const Frame& f) { return carbody_x(m, f, +1, -half_h(m), acc) / gravity(m); }
-double g7c3(const Model& m, const Frame& f) { return carbody_x(m, f, +1, +half_h(m), acc) / gravity(m); }
-double g7c4(const Model& m, const Frame& f) { return carbody_x(m, f, -1, +half_h(m), acc) / gravity(m); }
+double g7c1(const Model& m, const FrameView& f) { return acc(m, f, X1) / gravity(m); }
+double g7c2(const Model& m, const FrameView& f) { return carbody_x(m, f, +1, -half_h(m), acc) / gravity(m); }
+double g7c3(const Model& m, const FrameView& f) { return carbody_x(m, f, +1, +half_h(m), acc) / gravity(m); }
+double g7c4(const Model& m, const FrameView& f) { return carbody_x(m, f, -1, +half_h(m), acc) / gravity(m); }
 
 // groups 8 and 9: lading corner at (BX, BY, BZ) from the lading c.g.; the lading
 // rolls with its own phi and pitches and yaws with the carbody
 template <int I>
-double corner_z_acc(const Model& m, const Frame& f) {
-  const Vehic& v = veh(m);
-  return (acc(m, f, lading_dof(m, I, 0)) + v.bx * acc(m, f, lading_dof(m, I, 2)) +
+double corner_z_acc(const Model& m, const FrameView& f) {
+  const ModelCore& v = core(m);
+  return (acc(m, f, view::lading_dof(m, I, 0)) + v.bx * acc(m, f, view::lading_dof(m, I, 2)) +
           v.by * acc(m, f, THETA)) / gravity(m);
 }
 template <int I>
-double corner_x_acc(const Model& m, const Frame& f) {
-  const Vehic& v = veh(m);
-  return (acc(m, f, lading_dof(m, I, 1)) - v.bz * acc(m, f, lading_dof(m, I, 2)) +
+double corner_x_acc(const Model& m, const FrameView& f) {
+  const ModelCore& v = core(m);
+  return (acc(m, f, view::lading_dof(m, I, 1)) - v.bz * acc(m, f, view::lading_dof(m, I, 2)) +
           v.by * acc(m, f, ALPHA)) / gravity(m);
 }
 
 // group 10: vertical responses
-double g10c1(const Model& m, const Frame& f) { return disp(m, f, Z1); }
-double g10c2(const Model& m, const Frame& f) { return carbody_z(m, f, +1, disp); }
-double g10c3(const Model& m, const Frame& f) { return disp(m, f, Z2); }
-double g10c4(const Model& m, const Frame& f) { return carbody_z(m, f, -1, disp); }
+double g10c1(const Model& m, const FrameView& f) { return disp(m, f, Z1); }
+double g10c2(const Model& m, const FrameView& f) { return carbody_z(m, f, +1, disp); }
+double g10c3(const Model& m, const FrameView& f) { return disp(m, f, Z2); }
+double g10c4(const Model& m, const FrameView& f) { return carbody_z(m, f, -1, disp); }
 // group 11: lateral motions of the carbody
-double g11c1(const Model& m, const Frame& f) { return carbody_x(m, f, +1, -half_h(m), disp); }
-double g11c2(const Model& m, const Frame& f) { return carbody_x(m, f, +1, +half_h(m), disp); }
-double g11c3(const Model& m, const Frame& f) { return carbody_x(m, f, -1, -half_h(m), disp); }
-double g11c4(const Model& m, const Frame& f) { return carbody_x(m, f, -1, +half_h(m), disp); }
+double g11c1(const Model& m, const FrameView& f) { return carbody_x(m, f, +1, -half_h(m), disp); }
+double g11c2(const Model& m, const FrameView& f) { return carbody_x(m, f, +1, +half_h(m), disp); }
+double g11c3(const Model& m, const FrameView& f) { return carbody_x(m, f, -1, -half_h(m), disp); }
+double g11c4(const Model& m, const FrameView& f) { return carbody_x(m, f, -1, +half_h(m), disp); }
 
 // groups 12 to 15: c.g. motions of lading I: the carbody point at the lading
 // c.g. (the "input") and the lading's response
 template <int I>
-double lad_z_input(const Model& m, const Frame& f) {
-  const Vehic& v = veh(m);
-  return disp(m, f, Z3) + v.rlad[I - 1] * disp(m, f, PHI3) + v.dlad[I - 1] * disp(m, f, THETA) +
-         coef(m, 8 + I) * disp(m, f, ETA1);
+double lad_z_input(const Model& m, const FrameView& f) {
+  return lading_point_z(core(m).lading[I - 1], reader(m, f, disp), coef(m, 8 + I) * disp(m, f, ETA1));
 }
 template <int I>
-double lad_z(const Model& m, const Frame& f) { return disp(m, f, lading_dof(m, I, 0)); }
+double lad_z(const Model& m, const FrameView& f) { return disp(m, f, view::lading_dof(m, I, 0)); }
 template <int I>
-double lad_x_input(const Model& m, const Frame& f) {
-  const Vehic& v = veh(m);
-  return disp(m, f, X3) - v.hl[I - 1] * disp(m, f, PHI3) + v.dlad[I - 1] * disp(m, f, ALPHA) +
-         coef(m, 14 + I) * disp(m, f, ETA1);
+double lad_x_input(const Model& m, const FrameView& f) {
+  return lading_point_x(core(m).lading[I - 1], reader(m, f, disp), coef(m, 14 + I) * disp(m, f, ETA1));
 }
 template <int I>
-double lad_x(const Model& m, const Frame& f) { return disp(m, f, lading_dof(m, I, 1)); }
+double lad_x(const Model& m, const FrameView& f) { return disp(m, f, view::lading_dof(m, I, 1)); }
 
 constexpr Program X = Program::FRATX1;
 
@@ -201,4 +207,4 @@ constexpr std::array<std::string_view, 15> titles{
 std::span<const Channel> fratx1_channels() { return table; }
 std::span<const std::string_view> fratx1_group_titles() { return titles; }
 
-}  // namespace frate
+}  // namespace frate::vehicles

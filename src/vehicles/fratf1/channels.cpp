@@ -11,10 +11,11 @@
 #include <cmath>
 
 #include "frate/channels.hpp"
-#include "output/channels_table.hpp"
+#include "frate/model.hpp"
 #include "output/model_view.hpp"
+#include "vehicles/fratf1/fratf1.hpp"
 
-namespace frate {
+namespace frate::vehicles {
 
 namespace {
 
@@ -28,23 +29,27 @@ enum F1Dof : int {
   ETA1                                             // ETA1..ETA4 = 28..31
 };
 
-const Vehic& veh(const Model& m) { return input(m).vehic; }
+// the geometry and the kinematics are the model's (fratf1.hpp), the ones the springs see
+const Fratf1& f1(const Model& m) { return static_cast<const Fratf1&>(*m.vehicle); }
+const FlatcarParams& car(const Model& m) { return f1(m).flatcar(); }
+const ModelCore& core(const Model& m) { return f1(m).core(); }
 
-using Q = double (*)(const Model&, const Frame&, int);
+using Q = double (*)(const Model&, const FrameView&, int);
 
-// the flexible flatcar's deflection at a modal location: sum over modes
-double modal(const Model& m, const Frame& f, int loc, Q q) {
+// the flexible flatcar's deflection at a modal location (1-based, Table 5-8): sum over modes
+double modal(const Model& m, const FrameView& f, int loc, Q q) {
   double s = 0.0;
-  for (int mode = 1; mode <= input(m).modal.nmodes && mode <= 4; ++mode)
-    s += modal_coef(m, loc, mode) * q(m, f, fratf1_dof(m, ETA1 + mode - 1));
+  for (int mode = 1; mode <= car(m).n_modes; ++mode)
+    s += car(m).coef[static_cast<std::size_t>(mode - 1)][static_cast<std::size_t>(loc - 1)] *
+         q(m, f, fratf1_dof(m, ETA1 + mode - 1));
   return s;
 }
 
-double v(const Model& m, const Frame& f, int dof, Q q) { return q(m, f, fratf1_dof(m, dof)); }
+double v(const Model& m, const FrameView& f, int dof, Q q) { return q(m, f, fratf1_dof(m, dof)); }
 
 // flatcar vertical motion on a side (-1 left, +1 right) at station y, modal location loc
-double flatcar_z(const Model& m, const Frame& f, int side, double y, int loc, Q q) {
-  return v(m, f, Z3, q) + y * v(m, f, TH, q) + side * veh(m).r[8] / 2.0 * v(m, f, P3, q) +
+double flatcar_z(const Model& m, const FrameView& f, int side, double y, int loc, Q q) {
+  return v(m, f, Z3, q) + y * v(m, f, TH, q) + side * car(m).half_r9 * v(m, f, P3, q) +
          modal(m, f, loc, q);
 }
 
@@ -53,11 +58,11 @@ struct TrailerDofs { int z, th, x, phi, al; };
 constexpr TrailerDofs trailer_b{Z5, THV, X5, P5, ALV};
 constexpr TrailerDofs trailer_a{Z7, THT, X7, P7, ALT};
 
-double trailer_z(const Model& m, const Frame& f, const TrailerDofs& t, double y) {
+double trailer_z(const Model& m, const FrameView& f, const TrailerDofs& t, double y) {
   return disp(m, f, fratf1_dof(m, t.z)) + y * disp(m, f, fratf1_dof(m, t.th));
 }
 // lateral motion of the trailer bottom, VH/2 below its c.g.
-double trailer_bottom_x(const Model& m, const Frame& f, const TrailerDofs& t, double vh, double y) {
+double trailer_bottom_x(const Model& m, const FrameView& f, const TrailerDofs& t, double vh, double y) {
   return disp(m, f, fratf1_dof(m, t.x)) + vh / 2.0 * disp(m, f, fratf1_dof(m, t.phi)) +
          y * disp(m, f, fratf1_dof(m, t.al));
 }
@@ -65,104 +70,100 @@ double trailer_bottom_x(const Model& m, const Frame& f, const TrailerDofs& t, do
 // ladings 1-2 ride the B trailer, 3-4 the A trailer
 const TrailerDofs& trailer_of(int lading) { return lading <= 2 ? trailer_b : trailer_a; }
 
+// the trailer point at the lading c.g.: the springs' own kinematics (linear pitch in the
+// documented model, trigonometric under the 1981 profile)
 template <int I>
-double lad_z_input(const Model& m, const Frame& f) {
-  const Vehic& vv = veh(m);
-  const TrailerDofs& t = trailer_of(I);
-  const double th = disp(m, f, fratf1_dof(m, t.th));
-  return disp(m, f, fratf1_dof(m, t.z)) + vv.dlad[I - 1] * std::sin(th) - vv.hl[I - 1] * (1.0 - std::cos(th)) +
-         vv.rlad[I - 1] * disp(m, f, fratf1_dof(m, t.phi));
+double lad_z_input(const Model& m, const FrameView& f) {
+  return f1(m).lading_attachment(m, I - 1, f).z;
 }
 template <int I>
-double lad_x_input(const Model& m, const Frame& f) {
-  const Vehic& vv = veh(m);
-  const TrailerDofs& t = trailer_of(I);
-  return disp(m, f, fratf1_dof(m, t.x)) - vv.hl[I - 1] * disp(m, f, fratf1_dof(m, t.phi)) +
-         vv.dlad[I - 1] * disp(m, f, fratf1_dof(m, t.al));
+double lad_x_input(const Model& m, const FrameView& f) {
+  return f1(m).lading_attachment(m, I - 1, f).x;
 }
 template <int I>
-double lad_z(const Model& m, const Frame& f) { return disp(m, f, lading_dof(m, I, 0)); }
+double lad_z(const Model& m, const FrameView& f) { return disp(m, f, view::lading_dof(m, I, 0)); }
 template <int I>
-double lad_x(const Model& m, const Frame& f) { return disp(m, f, lading_dof(m, I, 1)); }
+double lad_x(const Model& m, const FrameView& f) { return disp(m, f, view::lading_dof(m, I, 1)); }
 template <int I>
-double lad_z_acc(const Model& m, const Frame& f) { return acc(m, f, lading_dof(m, I, 0)) / gravity(m); }
+double lad_z_acc(const Model& m, const FrameView& f) { return acc(m, f, view::lading_dof(m, I, 0)) / gravity(m); }
 template <int I>
-double lad_x_acc(const Model& m, const Frame& f) { return acc(m, f, lading_dof(m, I, 1)) / gravity(m); }
+double lad_x_acc(const Model& m, const FrameView& f) { return acc(m, f, view::lading_dof(m, I, 1)) / gravity(m); }
 // a lading corner (BX, BY, BZ) rolls with its lading, pitches and yaws with its trailer
 template <int I>
-double corner_z_acc(const Model& m, const Frame& f) {
-  const Vehic& vv = veh(m);
-  return (acc(m, f, lading_dof(m, I, 0)) + vv.bx * acc(m, f, lading_dof(m, I, 2)) +
+double corner_z_acc(const Model& m, const FrameView& f) {
+  const ModelCore& vv = core(m);
+  return (acc(m, f, view::lading_dof(m, I, 0)) + vv.bx * acc(m, f, view::lading_dof(m, I, 2)) +
           vv.by * acc(m, f, fratf1_dof(m, trailer_of(I).th))) / gravity(m);
 }
 template <int I>
-double corner_x_acc(const Model& m, const Frame& f) {
-  const Vehic& vv = veh(m);
-  return (acc(m, f, lading_dof(m, I, 1)) - vv.bz * acc(m, f, lading_dof(m, I, 2)) +
+double corner_x_acc(const Model& m, const FrameView& f) {
+  const ModelCore& vv = core(m);
+  return (acc(m, f, view::lading_dof(m, I, 1)) - vv.bz * acc(m, f, view::lading_dof(m, I, 2)) +
           vv.by * acc(m, f, fratf1_dof(m, trailer_of(I).al))) / gravity(m);
 }
 
-double deg(const Model& m, const Frame& f, int dof) { return disp(m, f, fratf1_dof(m, dof)) * deg_per_rad(m); }
-double half_l(const Model& m) { return veh(m).l / 2.0; }
-double or6(const Model& m) { return veh(m).or_[5]; }
+double deg(const Model& m, const FrameView& f, int dof) { return disp(m, f, fratf1_dof(m, dof)) * deg_per_rad(m); }
+double half_l(const Model& m) { return core(m).half_l; }
+double or6(const Model& m) { return car(m).or6; }
+const TrailerCore& trailer(const Model& m, int j) { return car(m).trailer[static_cast<std::size_t>(j)]; }
 
 // group 1: input motions, vertical
-double g1c1(const Model&, const Frame& f) { return zi(f, 1); }
-double g1c2(const Model&, const Frame& f) { return zi(f, 3) - zi(f, 1); }
-double g1c3(const Model&, const Frame& f) { return zi(f, 4); }
-double g1c4(const Model&, const Frame& f) { return zi(f, 6) - zi(f, 4); }
+double g1c1(const Model&, const FrameView& f) { return zi(f, 1); }
+double g1c2(const Model&, const FrameView& f) { return zi(f, 3) - zi(f, 1); }
+double g1c3(const Model&, const FrameView& f) { return zi(f, 4); }
+double g1c4(const Model&, const FrameView& f) { return zi(f, 6) - zi(f, 4); }
 // group 2: truck motions, lateral
-double g2c1(const Model&, const Frame& f) { return zi(f, 2); }
-double g2c2(const Model& m, const Frame& f) { return v(m, f, X1, disp); }
-double g2c3(const Model&, const Frame& f) { return zi(f, 5); }
-double g2c4(const Model& m, const Frame& f) { return v(m, f, X2, disp); }
+double g2c1(const Model&, const FrameView& f) { return zi(f, 2); }
+double g2c2(const Model& m, const FrameView& f) { return v(m, f, X1, disp); }
+double g2c3(const Model&, const FrameView& f) { return zi(f, 5); }
+double g2c4(const Model& m, const FrameView& f) { return v(m, f, X2, disp); }
 // groups 3 and 4: wheel-rail forces
-double g3c1(const Model& m, const Frame& f) { return spring_force(m, f, 1); }
-double g3c2(const Model& m, const Frame& f) { return spring_force(m, f, 2); }
-double g3c3(const Model& m, const Frame& f) { return spring_force(m, f, 3); }
-double g3c4(const Model& m, const Frame& f) { return spring_force(m, f, 6) / 25.0; }
-double g4c1(const Model& m, const Frame& f) { return spring_force(m, f, 7); }
-double g4c2(const Model& m, const Frame& f) { return spring_force(m, f, 8); }
-double g4c3(const Model& m, const Frame& f) { return spring_force(m, f, 9); }
-double g4c4(const Model& m, const Frame& f) { return spring_force(m, f, 12) / 25.0; }
+double g3c1(const Model& m, const FrameView& f) { return spring_force(m, f, 1); }
+double g3c2(const Model& m, const FrameView& f) { return spring_force(m, f, 2); }
+double g3c3(const Model& m, const FrameView& f) { return spring_force(m, f, 3); }
+double g3c4(const Model& m, const FrameView& f) { return spring_force(m, f, 6) / 25.0; }
+double g4c1(const Model& m, const FrameView& f) { return spring_force(m, f, 7); }
+double g4c2(const Model& m, const FrameView& f) { return spring_force(m, f, 8); }
+double g4c3(const Model& m, const FrameView& f) { return spring_force(m, f, 9); }
+double g4c4(const Model& m, const FrameView& f) { return spring_force(m, f, 12) / 25.0; }
 // group 5: truck and carbody roll (the carbody's section roll at the centre plates, locations 4 and 9)
-double g5c1(const Model& m, const Frame& f) { return deg(m, f, P1); }
-double g5c2(const Model& m, const Frame& f) { return (v(m, f, P3, disp) + modal(m, f, 4, disp)) * deg_per_rad(m); }
-double g5c3(const Model& m, const Frame& f) { return deg(m, f, P2); }
-double g5c4(const Model& m, const Frame& f) { return (v(m, f, P3, disp) + modal(m, f, 9, disp)) * deg_per_rad(m); }
+double g5c1(const Model& m, const FrameView& f) { return deg(m, f, P1); }
+double g5c2(const Model& m, const FrameView& f) { return (v(m, f, P3, disp) + modal(m, f, 4, disp)) * deg_per_rad(m); }
+double g5c3(const Model& m, const FrameView& f) { return deg(m, f, P2); }
+double g5c4(const Model& m, const FrameView& f) { return (v(m, f, P3, disp) + modal(m, f, 9, disp)) * deg_per_rad(m); }
 // group 6: trailer roll
-double g6c1(const Model& m, const Frame& f) { return deg(m, f, P4); }
-double g6c2(const Model& m, const Frame& f) { return deg(m, f, P5); }
-double g6c3(const Model& m, const Frame& f) { return deg(m, f, P6); }
-double g6c4(const Model& m, const Frame& f) { return deg(m, f, P7); }
+double g6c1(const Model& m, const FrameView& f) { return deg(m, f, P4); }
+double g6c2(const Model& m, const FrameView& f) { return deg(m, f, P5); }
+double g6c3(const Model& m, const FrameView& f) { return deg(m, f, P6); }
+double g6c4(const Model& m, const FrameView& f) { return deg(m, f, P7); }
 // groups 7 and 8: flatcar vertical motion, left and right side
-double g7c1(const Model& m, const Frame& f) { return flatcar_z(m, f, -1, half_l(m), 21, disp); }
-double g7c2(const Model& m, const Frame& f) { return flatcar_z(m, f, -1, or6(m), 23, disp); }
-double g7c3(const Model& m, const Frame& f) { return flatcar_z(m, f, -1, 0.0, 25, disp); }
-double g7c4(const Model& m, const Frame& f) { return flatcar_z(m, f, -1, -half_l(m), 29, disp); }
-double g8c1(const Model& m, const Frame& f) { return flatcar_z(m, f, +1, half_l(m), 22, disp); }
-double g8c2(const Model& m, const Frame& f) { return flatcar_z(m, f, +1, or6(m), 24, disp); }
-double g8c3(const Model& m, const Frame& f) { return flatcar_z(m, f, +1, 0.0, 26, disp); }
-double g8c4(const Model& m, const Frame& f) { return flatcar_z(m, f, +1, -half_l(m), 30, disp); }
+double g7c1(const Model& m, const FrameView& f) { return flatcar_z(m, f, -1, half_l(m), 21, disp); }
+double g7c2(const Model& m, const FrameView& f) { return flatcar_z(m, f, -1, or6(m), 23, disp); }
+double g7c3(const Model& m, const FrameView& f) { return flatcar_z(m, f, -1, 0.0, 25, disp); }
+double g7c4(const Model& m, const FrameView& f) { return flatcar_z(m, f, -1, -half_l(m), 29, disp); }
+double g8c1(const Model& m, const FrameView& f) { return flatcar_z(m, f, +1, half_l(m), 22, disp); }
+double g8c2(const Model& m, const FrameView& f) { return flatcar_z(m, f, +1, or6(m), 24, disp); }
+double g8c3(const Model& m, const FrameView& f) { return flatcar_z(m, f, +1, 0.0, 26, disp); }
+double g8c4(const Model& m, const FrameView& f) { return flatcar_z(m, f, +1, -half_l(m), 30, disp); }
 // group 9: trailer vertical motions at their ends (B end = hitch end, OR(7|9); A end = tandem end, OR(8|10))
-double g9c1(const Model& m, const Frame& f) { return trailer_z(m, f, trailer_b, veh(m).or_[6]); }
-double g9c2(const Model& m, const Frame& f) { return trailer_z(m, f, trailer_b, -veh(m).or_[7]); }
-double g9c3(const Model& m, const Frame& f) { return trailer_z(m, f, trailer_a, veh(m).or_[8]); }
-double g9c4(const Model& m, const Frame& f) { return trailer_z(m, f, trailer_a, -veh(m).or_[9]); }
+double g9c1(const Model& m, const FrameView& f) { return trailer_z(m, f, trailer_b, trailer(m, 0).end_b); }
+double g9c2(const Model& m, const FrameView& f) { return trailer_z(m, f, trailer_b, -trailer(m, 0).end_a); }
+double g9c3(const Model& m, const FrameView& f) { return trailer_z(m, f, trailer_a, trailer(m, 1).end_b); }
+double g9c4(const Model& m, const FrameView& f) { return trailer_z(m, f, trailer_a, -trailer(m, 1).end_a); }
 // group 10: trailer lateral motions, trailer bottom
-double g10c1(const Model& m, const Frame& f) { return trailer_bottom_x(m, f, trailer_b, veh(m).vh, veh(m).or_[6]); }
-double g10c2(const Model& m, const Frame& f) { return trailer_bottom_x(m, f, trailer_b, veh(m).vh, -veh(m).or_[7]); }
-double g10c3(const Model& m, const Frame& f) { return trailer_bottom_x(m, f, trailer_a, veh(m).vhr, veh(m).or_[8]); }
-double g10c4(const Model& m, const Frame& f) { return trailer_bottom_x(m, f, trailer_a, veh(m).vhr, -veh(m).or_[9]); }
+double g10c1(const Model& m, const FrameView& f) { return trailer_bottom_x(m, f, trailer_b, 2.0 * trailer(m, 0).vh_half, trailer(m, 0).end_b); }
+double g10c2(const Model& m, const FrameView& f) { return trailer_bottom_x(m, f, trailer_b, 2.0 * trailer(m, 0).vh_half, -trailer(m, 0).end_a); }
+double g10c3(const Model& m, const FrameView& f) { return trailer_bottom_x(m, f, trailer_a, 2.0 * trailer(m, 1).vh_half, trailer(m, 1).end_b); }
+double g10c4(const Model& m, const FrameView& f) { return trailer_bottom_x(m, f, trailer_a, 2.0 * trailer(m, 1).vh_half, -trailer(m, 1).end_a); }
 // groups 18 and 19: truck and carbody accelerations
-double g18c1(const Model& m, const Frame& f) { return v(m, f, Z1, acc) / gravity(m); }
-double g18c2(const Model& m, const Frame& f) { return v(m, f, X1, acc) / gravity(m); }
-double g18c3(const Model& m, const Frame& f) { return (v(m, f, Z1, acc) + veh(m).r[0] / 2.0 * v(m, f, P1, acc)) / gravity(m); }
-double g18c4(const Model& m, const Frame& f) { return (v(m, f, Z3, acc) + half_l(m) * v(m, f, TH, acc) + modal(m, f, 2, acc)) / gravity(m); }
-double g19c1(const Model& m, const Frame& f) { return v(m, f, Z2, acc) / gravity(m); }
-double g19c2(const Model& m, const Frame& f) { return v(m, f, X2, acc) / gravity(m); }
-double g19c3(const Model& m, const Frame& f) { return (v(m, f, Z2, acc) + veh(m).r[2] / 2.0 * v(m, f, P2, acc)) / gravity(m); }
-double g19c4(const Model& m, const Frame& f) { return (v(m, f, Z3, acc) - half_l(m) * v(m, f, TH, acc) + modal(m, f, 7, acc)) / gravity(m); }
+double g18c1(const Model& m, const FrameView& f) { return v(m, f, Z1, acc) / gravity(m); }
+double g18c2(const Model& m, const FrameView& f) { return v(m, f, X1, acc) / gravity(m); }
+double g18c3(const Model& m, const FrameView& f) { return (v(m, f, Z1, acc) + car(m).half_r1 * v(m, f, P1, acc)) / gravity(m); }
+double g18c4(const Model& m, const FrameView& f) { return (v(m, f, Z3, acc) + half_l(m) * v(m, f, TH, acc) + modal(m, f, 2, acc)) / gravity(m); }
+double g19c1(const Model& m, const FrameView& f) { return v(m, f, Z2, acc) / gravity(m); }
+double g19c2(const Model& m, const FrameView& f) { return v(m, f, X2, acc) / gravity(m); }
+double g19c3(const Model& m, const FrameView& f) { return (v(m, f, Z2, acc) + car(m).half_r3 * v(m, f, P2, acc)) / gravity(m); }
+double g19c4(const Model& m, const FrameView& f) { return (v(m, f, Z3, acc) - half_l(m) * v(m, f, TH, acc) + modal(m, f, 7, acc)) / gravity(m); }
 
 constexpr Program F = Program::FRATF1;
 
@@ -273,4 +274,4 @@ constexpr std::array<std::string_view, 20> titles{
 std::span<const Channel> fratf1_channels() { return table; }
 std::span<const std::string_view> fratf1_group_titles() { return titles; }
 
-}  // namespace frate
+}  // namespace frate::vehicles

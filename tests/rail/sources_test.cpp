@@ -1,5 +1,5 @@
-// Section 6: every forcing option, its analytic rate against a finite difference,
-// SHAPE, NDECAY, the sweeps, PULSE timing and HUNT.
+// Section 6: every rail-input source, its analytic rate against a finite difference,
+// SHAPE, NDECAY, the sweeps, PULSE timing and HUNT, and sums of sources.
 
 #include <array>
 #include <cmath>
@@ -8,21 +8,20 @@
 
 #include "frate/model.hpp"
 #include "model/fixtures.hpp"
-#include "model/model_core.hpp"
+#include "rail/factory.hpp"
+#include "rail/sources.hpp"
 
 namespace frate {
 namespace {
 
 const CompatProfile compat = compat_profile(Fidelity::compat1981, Program::FRATX1);
 
-struct Sample {
-  std::array<double, 6> zi{}, zid{};
-  std::array<double, 2> hunt{};
-};
+using Excitation = std::shared_ptr<const RailInput>;
+using Sample = RailSample;
 
 Sample at(const Excitation& e, double t) {
   Sample s;
-  e.evaluate(t, s.zi.data(), s.zid.data(), s.hunt.data());
+  e->evaluate(t, s);
   return s;
 }
 
@@ -35,7 +34,7 @@ void expect_rates_consistent(const Excitation& e, std::initializer_list<double> 
   }
 }
 
-Excitation excitation_of(const Input& in, const CompatProfile& cp = compat) { return build_model(in, cp).core->exc; }
+Excitation excitation_of(const Input& in, const CompatProfile& cp = compat) { return build_model(in, cp).rail; }
 
 TEST(ModelExcitation, RecsinReproducesThePrintedZI) {
   const Excitation e = excitation_of(testing::fratx1_example());
@@ -89,13 +88,14 @@ TEST(ModelExcitation, BetaSweepIsLogarithmicInOctavesPerMinute) {
   in.excit.sinein = true;
   in.excit.beta = 6.0;  // one octave in 10 s
   const Excitation e = excitation_of(in);
+  const rail::Phase ph = rail::phase_of(in.excit);
   double th, om, omd;
-  e.phase(10.0, th, om, omd);
+  ph.at(10.0, th, om, omd);
   EXPECT_NEAR(om, 2 * M_PI * 0.297 * 2.0, 1e-12);
   // dTH/dt = OM
   double tha, thb, x, y;
-  e.phase(10.0 - 1e-6, tha, x, y);
-  e.phase(10.0 + 1e-6, thb, x, y);
+  ph.at(10.0 - 1e-6, tha, x, y);
+  ph.at(10.0 + 1e-6, thb, x, y);
   EXPECT_NEAR((thb - tha) / 2e-6, om, 1e-5);
   expect_rates_consistent(e, {1.0, 10.0, 20.0});
 }
@@ -108,7 +108,7 @@ TEST(ModelExcitation, ShapeS2IsOneMinusCosineAndZeroAfterS2Cycles) {
   in.excit.fq = 1.0;
   const Excitation e = excitation_of(in);
   double s, sd;
-  e.shape(1.0, 2 * M_PI, 2 * M_PI, s, sd);
+  rail::phase_of(in.excit).shape(1.0, 2 * M_PI, 2 * M_PI, s, sd);
   EXPECT_NEAR(s, 1.0, 1e-12);  // half way through 2 cycles
   EXPECT_EQ(at(e, 2.001).zi[0], 0.0);
   EXPECT_NE(at(e, 1.3).zi[0], 0.0);
@@ -123,7 +123,7 @@ TEST(ModelExcitation, ShapeS3ReachesNinetyFivePercentAfterS3Cycles) {
   in.excit.fq = 2.0;
   const Excitation e = excitation_of(in);
   double s, sd;
-  e.shape(2.0, 0.0, 0.0, s, sd);  // 4 cycles of 2 Hz
+  rail::phase_of(in.excit).shape(2.0, 0.0, 0.0, s, sd);  // 4 cycles of 2 Hz
   EXPECT_NEAR(s, 1.0 - std::exp(-3.0), 1e-12);
   EXPECT_NEAR(s, 0.95, 0.001);
   expect_rates_consistent(e, {0.2, 1.0});
@@ -137,9 +137,9 @@ TEST(ModelExcitation, NdecayCutsEverythingOff) {
   const Excitation e = excitation_of(in);
   const double t_end = 3.0 / 0.297;
   EXPECT_NE(at(e, t_end - 0.2).zi[0], 0.0);
-  EXPECT_NE(at(e, t_end - 0.2).hunt[0], 0.0);
+  EXPECT_NE(at(e, t_end - 0.2).creep[0], 0.0);
   for (double z : at(e, t_end + 0.01).zi) EXPECT_EQ(z, 0.0);
-  EXPECT_EQ(at(e, t_end + 0.01).hunt[0], 0.0);
+  EXPECT_EQ(at(e, t_end + 0.01).creep[0], 0.0);
 }
 
 TEST(ModelExcitation, PulseReachesTheSecondTruckAfterTheTruckSpacing) {
@@ -174,9 +174,56 @@ TEST(ModelExcitation, HuntCreepForcesArePhasedPerTruck) {
   in.excit.phasb = 180.0;
   const Excitation e = excitation_of(in);
   const double t = 0.1, th = 2 * M_PI * 1.7 * t;
-  EXPECT_NEAR(at(e, t).hunt[0], 1000.0 * std::sin(th + 180.0 / 57.296), 1e-9);
-  EXPECT_NEAR(at(e, t).hunt[1], 500.0 * std::sin(th), 1e-9);
+  EXPECT_NEAR(at(e, t).creep[0], 1000.0 * std::sin(th + 180.0 / 57.296), 1e-9);
+  EXPECT_NEAR(at(e, t).creep[1], 500.0 * std::sin(th), 1e-9);
   for (double z : at(e, t).zi) EXPECT_EQ(z, 0.0);
+}
+
+TEST(RailSources, PulseWithHuntSumsTheTwoSources) {
+  Input in = testing::fratx1_example();
+  in.excit.recsin = false;
+  in.excit.pulse = true;
+  in.excit.hunt = true;
+  in.excit.fcrb = 1000.0;
+  in.excit.fq = 1.7;
+  const Excitation e = excitation_of(in);
+  EXPECT_EQ(e->describe().substr(0, 8), "PULSE, 1");
+  EXPECT_NE(e->describe().find(" + HUNT, FCRB = 1000 lb"), std::string::npos);
+  const double t = 0.5;
+  const double th = 2 * M_PI * 1.7 * t;
+  EXPECT_NEAR(at(e, t).creep[0], 1000.0 * std::sin(th), 1e-9);
+  const double dur = 43.65 / 36.67;
+  EXPECT_NEAR(at(e, dur / 2).zi[0], 2 * 0.5, 1e-12);  // the pulse is still there
+}
+
+TEST(RailSources, SumKeepsAPartsSampleBitForBit) {
+  // a part's zero contributions are skipped: -0.0 from one source stays -0.0
+  struct Const final : RailInput {
+    double v;
+    explicit Const(double x) : v(x) {}
+    void evaluate(double, RailSample& out) const override {
+      out = RailSample{};
+      out.zi[0] = v;
+    }
+    std::string describe() const override { return "const"; }
+  };
+  const rail::SumOfInputs s({std::make_shared<Const>(-0.0), std::make_shared<Const>(0.0)});
+  RailSample r;
+  s.evaluate(0.0, r);
+  EXPECT_TRUE(std::signbit(r.zi[0]));
+  const rail::SumOfInputs t({std::make_shared<Const>(1.5), std::make_shared<Const>(2.25)});
+  t.evaluate(0.0, r);
+  EXPECT_EQ(r.zi[0], 3.75);
+  EXPECT_EQ(t.describe(), "const + const");
+}
+
+TEST(RailSources, NoneIsZeroAndAModelTakesAnotherSource) {
+  Input in = testing::fratx1_example();
+  in.excit.recsin = false;
+  const Model m = build_model(in, compat);
+  EXPECT_EQ(m.rail->describe(), "none");
+  const Model k = build_model(testing::fratx1_example(), compat, std::make_shared<rail::NoInput>());
+  EXPECT_EQ(k.rail->describe(), "none");
 }
 
 }  // namespace

@@ -1,14 +1,17 @@
 #pragma once
-// Internals shared by the FRATX1 and FRATF1 derivative code.
+// The physics both vehicles share, written once: the trucks' springs and equations of
+// motion, the centre-plate loads on the carbody, and the sprung ladings (their springs,
+// equations of motion and reactions on the body that carries them).
 
 #include <array>
 #include <cmath>
 
 #include "elements/truck.hpp"
+#include "frate/model.hpp"
 #include "frate/run.hpp"
-#include "model/model_core.hpp"
+#include "vehicles/common/core.hpp"
 
-namespace frate::detail {
+namespace frate::vehicles {
 
 inline elements::TruckMemory truck_memory(const SlipMemory& s) { return {s.disr4, {s.disr6, s.side6}}; }
 
@@ -17,6 +20,7 @@ inline elements::TruckMemory truck_memory(const SlipMemory& s) { return {s.disr4
 /// Defined here so that both programs' derivatives inline it.
 inline void truck_springs(const ModelCore& c, const std::array<SlipMemory, 2>& slip,
                           const elements::TruckKinematics (&k)[2], Workspace& ws) {
+  static_assert(static_cast<int>(TruckSpring::roll) == 5, "F(6b+1..6b+6) in truck_forces order");
   for (int b = 0; b < 2; ++b) {
     elements::TruckMemory mem = truck_memory(slip[b]);
     if (ws.statics) {  // sliders unloaded: the zero-force deflection follows the state
@@ -28,7 +32,7 @@ inline void truck_springs(const ModelCore& c, const std::array<SlipMemory, 2>& s
     }
     const elements::TruckForces tf = elements::truck_forces(c.truck[b], k[b], mem);
     for (int j = 0; j < 6; ++j) ws.force[6 * b + j] = tf.f[j];
-    ws.slip_next[b] = {tf.next.disr4, tf.next.roll.disr, tf.next.roll.side};
+    ws.next.slip[b] = {tf.next.disr4, tf.next.roll.disr, tf.next.roll.side};
   }
 }
 
@@ -67,26 +71,50 @@ inline void truck_eom(const ModelCore& c, const DofIndex& d, const double* f, co
   }
 }
 
+/// Generalized forces on a rigid body (lateral, vertical; roll, pitch, yaw moments).
+struct BodyLoads {
+  double fx = 0.0, fz = 0.0, mphi = 0.0, mtheta = 0.0, malpha = 0.0;
+};
+
 /// What the trucks' F4, F5, F6 and F10, F11, F12 put on the carbody at the centre
 /// plates (y = ±L/2, linear levers): lateral and vertical force (lb), roll, pitch
 /// and yaw moments (in.lb). The lateral forces act (H/2 + HTRK/2) below the c.g.
-struct CentrePlateLoads {
-  double fx, fz, mphi, mtheta, malpha;
-};
-
-inline CentrePlateLoads centre_plate_loads(const ModelCore& c, const double* f) {
+inline BodyLoads centre_plate_loads(const ModelCore& c, const double* f) {
   const double f4 = f[3], f5 = f[4], f6 = f[5], f10 = f[9], f11 = f[10], f12 = f[11];
   return {f5 + f11, f4 + f10, f6 + f12 + c.cp_lever * (f5 + f11), c.half_l * (f4 - f10),
           c.half_l * (f5 - f11)};
 }
 
-/// Rail inputs and creep forces at t into ws (cached per t; zero in statics mode).
-void rail_inputs(const Model& m, double t, Workspace& ws);
+/// The springs of lading i from the relative deflections and rates (carrying-body point
+/// minus lading; z, x, φ), into fl[0..2]: the forces on the lading. With `elastic`
+/// non-null, also adds their energy.
+inline void lading_springs(const LadingCore& l, const double (&d)[3], const double (&dd)[3], double* fl,
+                           double* elastic = nullptr) {
+  fl[0] = l.z.force(d[0], dd[0]);
+  fl[1] = l.x.force(d[1], dd[1]);
+  fl[2] = l.phi.force(d[2], dd[2]);
+  if (elastic) *elastic += l.z.energy(d[0]) + l.x.energy(d[1]) + l.phi.energy(d[2]);
+}
 
-/// FRATF1: forces and equations of motion. With `elastic` non-null, also adds the elastic
-/// energy of every spring (trucks, trailers, hitch roll, ladings) at the same deflections.
-void derivatives_fratf1(const Model& m, const std::array<SlipMemory, 2>& slip, double t,
-                        const double* y, double* dydt, Workspace& ws, double* elastic = nullptr);
-void eom_fratf1(const Model& m, const double* y, const double* f, const double* hunt, double* dydt);
+/// Lading i's equations of motion (its forces fl on it, gravity) into dydt at its DOFs
+/// (iz = Z; X and φ follow), and its reactions on the body that carries it into `body`.
+inline void lading_eom(const LadingCore& l, const double* fl, double g, int iz, double* dydt, BodyLoads& body) {
+  body.fx -= fl[1];
+  body.fz -= fl[0];
+  body.mphi += l.hl * fl[1] - l.rlad * fl[0] - fl[2];
+  body.mtheta -= l.dlad * fl[0];
+  body.malpha -= l.dlad * fl[1];
+  dydt[2 * iz] = fl[0] * l.inv_m - g;
+  dydt[2 * (iz + 1)] = fl[1] * l.inv_m;
+  dydt[2 * (iz + 2)] = fl[2] * l.inv_inertia;
+}
 
-}  // namespace frate::detail
+/// Kinetic energy of every DOF and gravity of the trucks and the carbody, in.lb.
+inline void rigid_energy(const Model& m, const ModelCore& c, const double* y, Energy& e) {
+  for (int k = 0; k < m.n_dof; ++k) e.kinetic += 0.5 * m.mass[k] * y[2 * k] * y[2 * k];
+  const int tz[2] = {m.dof.z_b, m.dof.z_a};
+  for (int b = 0; b < 2; ++b) e.gravity += c.truck[b].mass * c.g * y[2 * tz[b] + 1];
+  e.gravity += c.m3 * c.g * y[2 * m.dof.z_c + 1];
+}
+
+}  // namespace frate::vehicles

@@ -1,0 +1,87 @@
+#pragma once
+// One vehicle-model interface. FRATX1 (src/vehicles/fratx1/) and FRATF1
+// (src/vehicles/fratf1/) implement it; the engine, the outputs and the sweep call
+// only this. A Vehicle is built once from a validated Input (build_model, the model
+// factory) and is immutable: every method is const and thread-safe.
+//
+// Why a virtual interface and not a std::variant: a third vehicle is one new folder
+// and one line in the factory, with no list of alternatives to edit in the engine;
+// the cost is one indirect call per derivative evaluation (~1 ns against ~100 ns of
+// physics), measured in bench/bench_fratx1.cpp.
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "frate/results.hpp"
+
+namespace frate {
+
+struct Model;
+struct State;
+struct Memory;
+struct Workspace;
+struct Energy;
+struct Channel;
+
+/// The motion of a named point of a body: lateral x, vertical z, roll φ (in, in, rad),
+/// with their first and second time derivatives.
+struct PointMotion {
+  double x = 0.0, z = 0.0, phi = 0.0;
+  double xd = 0.0, zd = 0.0, phid = 0.0;
+  double xdd = 0.0, zdd = 0.0, phidd = 0.0;
+};
+
+class Vehicle {
+ public:
+  virtual ~Vehicle() = default;
+
+  /// "FRATX1", "FRATF1".
+  virtual std::string_view name() const = 0;
+
+  /// dy/dt at (t, y) with the memory `mem`: a pure function of its arguments. Fills
+  /// ws.force, ws.rail and ws.next (the memory to commit if this state is accepted).
+  /// With ws.statics the rail input is zero, the friction sliders are unloaded (their
+  /// zero-force deflection follows the state) and the 1981 modal lag is off.
+  virtual void derivatives(const Model& m, const Memory& mem, double t, const double* y, double* dydt,
+                           Workspace& ws) const = 0;
+
+  /// The equations of motion alone: dy/dt from a force array (model.hpp table) and the
+  /// rail sample's creep forces.
+  virtual void rates_from_forces(const Model& m, const double* y, const double* force, const double* creep,
+                                 double* dydt) const = 0;
+
+  /// The closed-form static state (the 1981 programs' initialisation): used as the
+  /// documented mode's Newton start, and alone under CompatProfile::closed_form_statics.
+  virtual State closed_form_statics(const Model& m) const = 0;
+
+  /// The weight the static residual is judged against, lb.
+  virtual double static_weight(const Model& m) const = 0;
+
+  /// Mechanical energy at a state (run.hpp Energy).
+  virtual Energy energy(const Model& m, const State& s, double t) const = 0;
+
+  /// The initial deflections as the listing prints them (Figure 4.6 / 5.6).
+  virtual std::vector<InitialDeflection> initial_deflections(const Model& m, const State& s) const = 0;
+
+  /// Force-array indices (0-based) of the springs that separate instead of pulling
+  /// (Section 4.1: wheels and centre plate; FRATF1 also the tandem tyres).
+  virtual std::span<const int> separating_springs() const = 0;
+
+  /// The output channels (IPLOT groups) and their group titles.
+  virtual std::span<const Channel> channels() const = 0;
+  virtual std::span<const std::string_view> group_titles() const = 0;
+
+  /// Names of the points point_motion() knows, e.g. "carbody.centre_plate.B".
+  virtual std::span<const std::string_view> point_names() const = 0;
+  /// The motion of a named point at a frame, by the same kinematics the springs see.
+  /// Throws frate::Error for a name point_names() does not list.
+  virtual PointMotion point_motion(const Model& m, std::string_view point, const FrameView& f) const = 0;
+
+  /// The carbody mode shape the listing prints before the deflections (FRATX1: the 18
+  /// COEF of Table 4-6); empty when the vehicle prints none.
+  virtual std::span<const double> listed_mode_shape() const { return {}; }
+};
+
+}  // namespace frate

@@ -1,0 +1,33 @@
+// The run options of a deck (frate/run_options.hpp).
+
+#include "frate/run_options.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "frate/errors.hpp"
+#include "frate/output.hpp"
+
+namespace frate {
+
+RunOptions run_options(const Input& in) {
+  RunOptions o;
+  o.print_every_steps = print_interval_steps(in);
+  o.store_from_s = in.contrl.startm;
+  o.store_to_s = in.contrl.stoptm;
+  o.debug_frames = in.contrl.debug;
+  o.debug_from_s = in.contrl.stardb;
+  o.debug_to_s = in.contrl.stopdb;
+  if (in.contrl.deltat > 0.0) {
+    const StoredFrames n = stored_frames(std::lround(in.contrl.stoptm / in.contrl.deltat), in.contrl.deltat, o);
+    if (n.history + n.debug > max_stored_frames)
+      throw InputError({in.source, 0, 0, "CONTRL", n.history > n.debug ? "IPRINT" : "STOPDB"},
+                       fmt::format("the run would store {} frames, more than the {} frate keeps in memory; "
+                                   "raise IPRINT or STARTM, or shorten the DEBUG window",
+                                   n.history + n.debug, max_stored_frames));
+  }
+  return o;
+}
+
+}  // namespace frate

@@ -1,0 +1,285 @@
+// FRATX1's physics: kinematics -> forces (the elements) -> equations of motion.
+// Reconstruction FRATX1.md §5-§7, §14; the points are in fratx1.hpp.
+
+#include "vehicles/fratx1/fratx1.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "elements/truck.hpp"
+#include "frate/channels.hpp"
+#include "frate/errors.hpp"
+#include "frate/model.hpp"
+#include "frate/run.hpp"
+#include "vehicles/common/truck_chain.hpp"
+
+namespace frate::vehicles {
+
+namespace {
+
+/// What every spring sees: the two trucks' attachment motions and each lading's
+/// relative deflection (carbody point - lading), z/x/φ and rates.
+struct Kinematics {
+  elements::TruckKinematics truck[2];
+  double lad_d[4][3];   // filled for the model's ladings only
+  double lad_dd[4][3];
+};
+
+/// The springs' kinematics at y with the modal state (ek, ekd) and the rail sample.
+/// Always inlined (it has two callers): in derivatives() the Kinematics then stays local.
+[[gnu::always_inline]] inline void kinematics(const ModelCore& c, const TorsionMode& t, const double* y,
+                                              const RailSample& r, double ek, double ekd, Kinematics& out) {
+  auto vel = [y](int k) { return y[2 * k]; };
+  auto dis = [y](int k) { return y[2 * k + 1]; };
+  for (int b = 0; b < 2; ++b) {
+    elements::TruckKinematics& k = out.truck[b];
+    truck_own_motion(fx, b, y, r.zi.data(), r.zid.data(), k);
+    k.z_cp = centre_plate_z(c, b, dis, t.c_z[b] * ek);
+    k.zd_cp = centre_plate_z(c, b, vel, t.c_z[b] * ekd);
+    k.x_cp = spring5_x(c, b, dis, t.c_x_kin[b] * ek);
+    k.xd_cp = spring5_x(c, b, vel, t.c_x_kin[b] * ekd);
+    k.phi_cp = section_roll(dis, t.c_phi[b] * ek);
+    k.phid_cp = section_roll(vel, t.c_phi[b] * ekd);
+  }
+  for (int i = 0; i < c.n_lading; ++i) {
+    const LadingCore& l = c.lading[i];
+    const int iz = lading_dof(i), ix = iz + 1, ip = iz + 2;
+    // the 1981 slot slip: the X modal rate lands in the Z damper, the X damper has none
+    const double zcd = lading_point_z(l, vel, (t.slot_slip ? l.c_z - l.c_x : l.c_z) * ekd);
+    const double xcd = t.slot_slip ? vel(fx.x_c) - l.hl * vel(fx.phi_c) + l.dlad * vel(fx.alpha)
+                                   : lading_point_x(l, vel, l.c_x * ekd);
+    out.lad_d[i][0] = lading_point_z(l, dis, l.c_z * ek) - dis(iz);
+    out.lad_d[i][1] = lading_point_x(l, dis, l.c_x * ek) - dis(ix);
+    out.lad_d[i][2] = section_roll(dis, l.c_phi * ek) - dis(ip);
+    out.lad_dd[i][0] = zcd - vel(iz);
+    out.lad_dd[i][1] = xcd - vel(ix);
+    out.lad_dd[i][2] = section_roll(vel, l.c_phi * ekd) - vel(ip);
+  }
+}
+
+/// The FRATX1 equations of motion from the force table (model.hpp), in dydt.
+inline void eom(const ModelCore& c, const TorsionMode& t, const double* y, const double* f, const double* creep,
+                double* dydt) {
+  const double g = c.g;
+  const int n = lading_dof(c.n_lading);  // n_dof
+  // kinematic rows: d(disp)/dt = vel
+  for (int k = 0; k < n; ++k) dydt[2 * k + 1] = y[2 * k];
+
+  truck_eom(c, fx, f, creep, dydt);
+
+  // carbody: F4, F5, F6 of each truck act on it at the centre plates (y = ±L/2)
+  const double f4 = f[3], f5 = f[4], f6 = f[5], f10 = f[9], f11 = f[10], f12 = f[11];
+  BodyLoads body = centre_plate_loads(c, f);
+  double q = t.c_z[0] * f4 + t.c_z[1] * f10 + t.c_x_force[0] * f5 + t.c_x_force[1] * f11 +
+             t.c_phi[0] * f6 + t.c_phi[1] * f12;
+  double q_lad = 0.0;
+  // ladings: the forces on the lading, and their reactions on the carbody
+  for (int i = 0; i < c.n_lading; ++i) {
+    const LadingCore& l = c.lading[i];
+    const double* fl = f + lading_force(i);  // z, x, phi
+    lading_eom(l, fl, g, lading_dof(i), dydt, body);
+    q_lad += l.c_z * fl[0] + l.c_x * fl[1] + l.c_phi * fl[2];
+  }
+  dydt[2 * fx.x_c] = body.fx * c.inv_m3;
+  dydt[2 * fx.z_c] = body.fz * c.inv_m3 - g;
+  dydt[2 * fx.phi_c] = body.mphi * c.inv_i3;
+  dydt[2 * fx.theta] = body.mtheta * c.inv_i4;
+  dydt[2 * fx.alpha] = body.malpha * c.inv_i5;
+  // torsion mode, unit modal mass: η̈ = Q - 2ζωη̇ - ω²η
+  if (t.present) {
+    q += t.lading_q_sign * q_lad;
+    dydt[2 * fx.eta] = q - t.two_zeta_omega * y[2 * fx.eta] - t.omega2 * y[2 * fx.eta + 1];
+  } else {
+    dydt[2 * fx.eta] = 0.0;
+    dydt[2 * fx.eta + 1] = 0.0;
+  }
+}
+
+constexpr int separating[] = {0, 2, 3, 6, 8, 9};  // F1, F3, F4, F7, F9, F10 (Section 4.1)
+
+}  // namespace
+
+void Fratx1::rates_from_forces(const Model&, const double* y, const double* f, const double* creep,
+                               double* dydt) const {
+  eom(c_, t_, y, f, creep, dydt);
+}
+
+void Fratx1::derivatives(const Model& m, const Memory& mem, double t, const double* y, double* dydt,
+                         Workspace& ws) const {
+  // rail inputs and creep forces: a function of t only
+  rail_inputs(m, t, ws);
+
+  // the modal state the springs see (that of the previous evaluation when the switch asks)
+  const double eta = y[2 * fx.eta + 1], etad = y[2 * fx.eta];
+  double ek = eta, ekd = etad;
+  if (t_.modal_lag && !ws.statics) {
+    ek = mem.lag.eta;
+    ekd = mem.lag.etad;
+  }
+  ws.next.lag = {eta, etad};
+  if (!t_.present) ek = ekd = 0.0;
+
+  Kinematics k;
+  kinematics(c_, t_, y, ws.rail, ek, ekd, k);
+
+  // trucks: springs 1-6 and 7-12
+  truck_springs(c_, mem.slip, k.truck, ws);
+
+  // ladings: springs at the lading c.g., forces on the lading
+  for (int i = 0; i < c_.n_lading; ++i)
+    lading_springs(c_.lading[i], k.lad_d[i], k.lad_dd[i], ws.force.data() + lading_force(i));
+
+  eom(c_, t_, y, ws.force.data(), ws.rail.creep.data(), dydt);
+}
+
+Energy Fratx1::energy(const Model& m, const State& s, double t) const {
+  const double* y = s.y.data();
+  Energy e;
+  rigid_energy(m, c_, y, e);
+  for (int i = 0; i < c_.n_lading; ++i) e.gravity += c_.lading[i].m * c_.g * y[2 * lading_dof(i) + 1];
+  if (t_.present) e.elastic += 0.5 * t_.omega2 * y[2 * fx.eta + 1] * y[2 * fx.eta + 1];
+  RailSample r;
+  m.rail->evaluate(t, r);
+  Kinematics k;
+  kinematics(c_, t_, y, r, y[2 * fx.eta + 1], y[2 * fx.eta], k);
+  for (int b = 0; b < 2; ++b) e.elastic += elements::truck_energy(c_.truck[b], k.truck[b], truck_memory(s.slip[b]));
+  double unused[3];
+  for (int i = 0; i < c_.n_lading; ++i) lading_springs(c_.lading[i], k.lad_d[i], k.lad_dd[i], unused, &e.elastic);
+  return e;
+}
+
+double Fratx1::static_weight(const Model&) const {
+  double w = c_.m3 * c_.g;
+  for (int i = 0; i < c_.n_lading; ++i) w += c_.lading[i].m * c_.g;
+  return w;
+}
+
+/// The closed form: F4s per truck, wheels sharing (F4s + M·g), carbody points
+/// Z_truck - F4s/K4 - COEF(7|8)·η0, Z3 their mean, θ from their difference,
+/// ZL = Z3 + DLAD·θ + RLAD·φ3 - MLAD·g/KLAD(z) + COEF(8+i)·η0.
+State Fratx1::closed_form_statics(const Model& m) const {
+  State s;
+  s.y.assign(m.n_state(), 0.0);
+  auto set = [&](int k, double v) { s.y[2 * k + 1] = v; };
+  // carbody dead weight on each truck, lading included: the same split as MCPL's
+  double b_load = 0.5 * c_.m3 * c_.g, total = c_.m3 * c_.g;
+  for (int i = 0; i < c_.n_lading; ++i) {
+    const double w = c_.lading[i].m * c_.g;
+    b_load += w * (0.5 + c_.lading[i].dlad / (2.0 * c_.half_l));
+    total += w;
+  }
+  const std::array<double, 2> f4s{b_load, total - b_load};
+  double eta0 = 0.0;
+  if (t_.present && t_.omega2 > 0.0) {
+    double q = t_.c_z[0] * f4s[0] + t_.c_z[1] * f4s[1];
+    if (!m.compat.static_eta_excludes_lading)
+      for (int i = 0; i < c_.n_lading; ++i) q += t_.lading_q_sign * c_.lading[i].c_z * c_.lading[i].m * c_.g;
+    eta0 = q / t_.omega2;
+  }
+  double zcp[2];
+  const int tz[2] = {fx.z_b, fx.z_a};
+  for (int b = 0; b < 2; ++b) {
+    const auto& p = c_.truck[b];
+    const double kw = p.wheel_left.k + p.wheel_right.k;
+    if (!(kw > 0.0) || !(p.vertical.k > 0.0))
+      throw ModelError("statics: the wheel and vertical suspension springs must be positive");
+    const double z = -(f4s[b] + p.mass * c_.g) / kw;
+    set(tz[b], z);
+    zcp[b] = z - f4s[b] / p.vertical.k - t_.c_z[b] * eta0;
+    s.slip[b].disr4 = f4s[b] / p.vertical.k;
+  }
+  const double z3 = 0.5 * (zcp[0] + zcp[1]);
+  const double th = (zcp[0] - zcp[1]) / (2.0 * c_.half_l);
+  set(fx.z_c, z3);
+  set(fx.theta, th);
+  set(fx.eta, eta0);
+  for (int i = 0; i < c_.n_lading; ++i) {
+    const LadingCore& l = c_.lading[i];
+    set(lading_dof(i), z3 + l.dlad * th - l.m * c_.g / l.z.k + l.c_z * eta0);
+  }
+  s.lag = {eta0, 0.0};
+  return s;
+}
+
+std::vector<InitialDeflection> Fratx1::initial_deflections(const Model&, const State& s) const {
+  auto dis = [&](int k) { return s.y[2 * k + 1]; };
+  std::vector<InitialDeflection> out = {
+      {"Z(1)", dis(fx.z_b)}, {"Z(2)", dis(fx.z_a)}, {"Z(3)", dis(fx.z_c)}, {"THETA", dis(fx.theta)}};
+  for (int i = 0; i < c_.n_lading; ++i) out.push_back({fmt::format("ZLAD({})", i + 1), dis(lading_dof(i))});
+  return out;
+}
+
+std::span<const int> Fratx1::separating_springs() const { return separating; }
+std::span<const Channel> Fratx1::channels() const { return fratx1_channels(); }
+std::span<const std::string_view> Fratx1::group_titles() const { return fratx1_group_titles(); }
+
+namespace {
+
+constexpr std::string_view points[] = {
+    "carbody.centre_plate.B", "carbody.centre_plate.A", "carbody.spring5.B", "carbody.spring5.A",
+    "carbody.top.B",          "carbody.top.A",
+    "lading1.attachment",     "lading2.attachment",     "lading3.attachment", "lading4.attachment",
+    "lading1.corner",         "lading2.corner",         "lading3.corner",     "lading4.corner",
+};
+
+}  // namespace
+
+std::span<const std::string_view> Fratx1::point_names() const { return points; }
+
+PointMotion Fratx1::point_motion(const Model&, std::string_view point, const FrameView& f) const {
+  const auto dis = [&](int k) { return f.y[2 * k + 1]; };
+  const auto vel = [&](int k) { return f.y[2 * k]; };
+  const auto acc = [&](int k) { return f.ydot[2 * k]; };
+  const int e = fx.eta;
+  PointMotion p;
+  // each point as (x form, z form, φ form) over a DOF reader and the modal value
+  auto fill = [&](auto xf, auto zf, auto pf) {
+    p.x = xf(dis, dis(e)), p.xd = xf(vel, vel(e)), p.xdd = xf(acc, acc(e));
+    p.z = zf(dis, dis(e)), p.zd = zf(vel, vel(e)), p.zdd = zf(acc, acc(e));
+    p.phi = pf(dis, dis(e)), p.phid = pf(vel, vel(e)), p.phidd = pf(acc, acc(e));
+  };
+  const double present = t_.present ? 1.0 : 0.0;
+  for (int b = 0; b < 2; ++b) {
+    const char side = b == 0 ? 'B' : 'A';
+    auto roll = [&](auto q, double eta) { return section_roll(q, present * t_.c_phi[b] * eta); };
+    auto cpz = [&](auto q, double eta) { return centre_plate_z(c_, b, q, present * t_.c_z[b] * eta); };
+    if (point == fmt::format("carbody.spring5.{}", side)) {
+      fill([&](auto q, double eta) { return spring5_x(c_, b, q, present * t_.c_x_kin[b] * eta); }, cpz, roll);
+      return p;
+    }
+    for (int top = 0; top < 2; ++top) {
+      // the centre plate is at the bottom (z = -H/2); the top mirrors its modal lateral motion
+      if (point != fmt::format("carbody.{}.{}", top ? "top" : "centre_plate", side)) continue;
+      const double z = top ? c_.h_half : -c_.h_half;
+      const double c13 = top ? -t_.coef[12 + b] : t_.coef[12 + b];
+      fill([&](auto q, double eta) { return carbody_x_at(c_, b, z, q, present * c13 * eta); }, cpz, roll);
+      return p;
+    }
+  }
+  for (int i = 0; i < c_.n_lading; ++i) {
+    const LadingCore& l = c_.lading[i];
+    if (point == fmt::format("lading{}.attachment", i + 1)) {
+      fill([&](auto q, double eta) { return lading_point_x(l, q, present * l.c_x * eta); },
+           [&](auto q, double eta) { return lading_point_z(l, q, present * l.c_z * eta); },
+           [&](auto q, double eta) { return section_roll(q, present * l.c_phi * eta); });
+      return p;
+    }
+    if (point == fmt::format("lading{}.corner", i + 1)) {
+      // a corner (BX, BY, BZ from the lading c.g.) rolls with its lading, pitches and yaws with the carbody
+      const int iz = lading_dof(i);
+      fill([&](auto q, double) { return q(iz + 1) - c_.bz * q(iz + 2) + c_.by * q(fx.alpha); },
+           [&](auto q, double) { return q(iz) + c_.bx * q(iz + 2) + c_.by * q(fx.theta); },
+           [&](auto q, double) { return q(iz + 2); });
+      return p;
+    }
+  }
+  throw Error(fmt::format("FRATX1 has no point '{}'", point));
+}
+
+std::span<const double> Fratx1::listed_mode_shape() const {
+  return t_.coef;  // zeros without the mode, as the 1981 listing prints them
+}
+
+}  // namespace frate::vehicles
