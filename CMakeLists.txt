@@ -20,6 +20,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT IMPORTED_TARGET plplot-c++)
 pkg_check_modules(TOMLPP IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # track spectra (src/track)
 
 set(FRATE_WARNINGS -Wall -Wextra)
 # GCC 12's -Wrestrict misfires inside std::string's operator+ at -O2 (GCC bug 105329)
@@ -33,12 +34,13 @@ endif()
 # the library: one folder per pipeline stage
 file(GLOB_RECURSE FRATE_LIB_SOURCES CONFIGURE_DEPENDS
   src/namelist/*.cpp src/input/*.cpp src/model/*.cpp src/elements/*.cpp
-  src/engine/*.cpp src/output/*.cpp src/sweep/*.cpp src/core/*.cpp)
+  src/engine/*.cpp src/output/*.cpp src/sweep/*.cpp src/core/*.cpp src/track/*.cpp)
 add_library(frate_lib STATIC ${FRATE_LIB_SOURCES})
 set_target_properties(frate_lib PROPERTIES OUTPUT_NAME frate)
 target_include_directories(frate_lib PUBLIC include PRIVATE src)
 target_compile_options(frate_lib PRIVATE ${FRATE_WARNINGS})
 target_link_libraries(frate_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(frate_lib PRIVATE PkgConfig::FFTW3)
 target_compile_definitions(frate_lib PUBLIC FRATE_VERSION="${PROJECT_VERSION}")
 if(PLPLOT_FOUND)
   target_link_libraries(frate_lib PRIVATE PkgConfig::PLPLOT)

@@ -56,6 +56,12 @@ struct Excit {
   double fcra = 200.0;        // FCRA, lb
   double phasb = 0.0;         // PHASB, deg
   double phasa = 0.0;         // PHASA, deg
+  // frate extensions: a track geometry file (docs/track.md)
+  std::string track;          // TRACK: geometry CSV; relative to the deck's folder; "" = none
+  double tspeed = 0.0;        // TSPEED, mph: train speed at t = 0 on TRACK
+  double taccel = 0.0;        // TACCEL, mph/s: linear speed ramp on TRACK
+  double tstart = 0.0;        // TSTART, ft: trailing truck's rear axle past the file's first sample at t = 0
+  double twbase = 0.0;        // TWBASE, in: truck wheelbase (0: each truck sees its centre)
 };
 
 /// Namelist VEHIC (Table 3-4, and ERRATA section 5 for the lading variables).

@@ -117,6 +117,8 @@ void set_variable(Input& input, std::string_view name, double value) {
     case VarType::logical:
       s.logicals[el.index] = value != 0.0;
       break;
+    case VarType::character:
+      throw InputError(at, fmt::format("{} is a character variable and takes no number", v.name));
   }
   // set, but no longer from a deck line
   input.lines[el.name] = 0;

@@ -48,6 +48,7 @@ std::string_view type_name(VarType t) {
     case VarType::real: return "real";
     case VarType::integer: return "an integer";
     case VarType::logical: return "logical (.TRUE. or .FALSE.)";
+    case VarType::character: return "a character constant ('...')";
   }
   return "";
 }
@@ -227,6 +228,10 @@ void apply(Input& in, const namelist::Group& g, const namelist::Assignment& a, c
         case VarType::logical:
           if (x.kind != Value::Kind::logical) wrong();
           s.logicals[i] = x.logical;
+          break;
+        case VarType::character:
+          if (x.kind != Value::Kind::character) wrong();
+          s.texts[i] = x.text;
           break;
       }
       in.lines[detail::element_name(*v, p, i)] = x.line;

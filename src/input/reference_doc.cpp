@@ -17,6 +17,7 @@ std::string_view type_letter(VarType t) {
     case VarType::real: return "R";
     case VarType::integer: return "I";
     case VarType::logical: return "L";
+    case VarType::character: return "C";
   }
   return "";
 }
@@ -55,7 +56,7 @@ std::string namelist_reference_markdown() {
         "Names are case-insensitive. Values are Fortran constants (`1.`, `.5`, `.91E5`, `1D-3`, "
         "`.T.`, `F`), with repeat counts `n*value`; `NAME(i)=` or `COEF(i,j)=` starts at an element "
         "and fills on in column-major order. `!` starts a comment.\n\n";
-  md += "Units are lb, in, s (Section 3.4). Type: R real, I integer, L logical. "
+  md += "Units are lb, in, s (Section 3.4). Type: R real, I integer, L logical, C character (`'text'`). "
         "Size is per program (FRATX1 / FRATF1); – means the program has no such variable. "
         "Defaults are the manual's (Tables 3-2..3-5, ERRATA.md section 6 for H). "
         "Bounds are checked for every element; validate() adds the model checks listed below.\n\n";

@@ -14,6 +14,7 @@ namespace {
 Slot of(double& d) { return {&d, nullptr, nullptr, 1}; }
 Slot of(int& i) { return {nullptr, &i, nullptr, 1}; }
 Slot of(bool& b) { return {nullptr, nullptr, &b, 1}; }
+Slot of(std::string& s) { return {nullptr, nullptr, nullptr, 1, &s}; }
 template <std::size_t N>
 Slot of(std::array<double, N>& a) {
   return {a.data(), nullptr, nullptr, N};
@@ -35,6 +36,7 @@ constexpr Extent vec(int n) { return {n, 1}; }
 constexpr auto R = VarType::real;
 constexpr auto I = VarType::integer;
 constexpr auto L = VarType::logical;
+constexpr auto C = VarType::character;
 
 #define FRATE_SLOT(member) \
   #member, [](Input& in) { return of(in.member); }
@@ -86,6 +88,12 @@ const std::vector<VariableInfo>& table() {
       SCALAR("FCRA", "EXCIT", R, "lb", any, "Lateral creep force applied to the A truck", excit.fcra),
       SCALAR("PHASB", "EXCIT", R, "deg", any, "Phase angle of FCRB", excit.phasb),
       SCALAR("PHASA", "EXCIT", R, "deg", any, "Phase angle of FCRA", excit.phasa),
+      // frate extensions (docs/track.md): a track geometry file drives ZI(1..6)
+      SCALAR("TRACK", "EXCIT", C, "-", any, "frate extension: track geometry CSV (docs/track.md), relative to the deck's folder; replaces SINEIN/RECSIN/PULSE", excit.track),
+      SCALAR("TSPEED", "EXCIT", R, "mph", nonneg, "frate extension: train speed on TRACK at t = 0 (> 0 with TRACK)", excit.tspeed),
+      SCALAR("TACCEL", "EXCIT", R, "mph/s", any, "frate extension: speed ramp on TRACK, V = TSPEED + TACCEL t", excit.taccel),
+      SCALAR("TSTART", "EXCIT", R, "ft", nonneg, "frate extension: distance of the trailing truck's rear axle past the file's first sample at t = 0", excit.tstart),
+      SCALAR("TWBASE", "EXCIT", R, "in", nonneg, "frate extension: truck wheelbase; a truck sees the mean of its two axles (0: its centre)", excit.twbase),
 
       // namelist VEHIC (Table 3-4)
       SCALAR("NMAS", "VEHIC", I, "-", any, "Number of lumped masses: 3 (railcar), 5 (flatcar + B trailer) or 7 (flatcar + two trailers; FRATF1)", vehic.nmas),
@@ -242,7 +250,7 @@ double element_value(const VariableInfo& v, const Input& in, std::size_t index) 
   if (s.reals) return s.reals[index];
   if (s.integers) return s.integers[index];
   if (s.logicals) return s.logicals[index] ? 1.0 : 0.0;
-  return 0.0;
+  return 0.0;  // character
 }
 
 std::string value_text(const VariableInfo& v, const Input& in, std::size_t index) {
@@ -252,6 +260,8 @@ std::string value_text(const VariableInfo& v, const Input& in, std::size_t index
       return x != 0.0 ? ".TRUE." : ".FALSE.";
     case VarType::integer:
       return fmt::format("{}", static_cast<long long>(x));
+    case VarType::character:
+      return fmt::format("'{}'", v.slot(const_cast<Input&>(in)).texts[index]);
     case VarType::real:
       break;
   }

@@ -16,7 +16,7 @@
 
 namespace frate::detail {
 
-enum class VarType { real, integer, logical };
+enum class VarType { real, integer, logical, character };
 
 /// Where a variable's values live inside an Input: exactly one pointer is set.
 struct Slot {
@@ -24,6 +24,7 @@ struct Slot {
   int* integers = nullptr;
   bool* logicals = nullptr;
   std::size_t size = 0;  // elements available in the member
+  std::string* texts = nullptr;  // character (frate extension: EXCIT TRACK)
 };
 
 /// The extent of a variable in one program: {0,0} when the program has no such
@@ -84,10 +85,10 @@ std::string element_name(const VariableInfo& v, Program p, std::size_t index);
 /// The default value of `v` in `p` as written in docs: "0.0", "15*0", "1.0, 0.0, ...".
 std::string default_text(const VariableInfo& v, Program p);
 
-/// Text of one element's value for messages: "0.005", "3", ".TRUE.".
+/// Text of one element's value for messages: "0.005", "3", ".TRUE.", "'track.csv'".
 std::string value_text(const VariableInfo& v, const Input& in, std::size_t index);
 
-/// Reads element `index` of `v` as a double (logical: 1 or 0). No range check.
+/// Reads element `index` of `v` as a double (logical: 1 or 0, character: 0). No range check.
 double element_value(const VariableInfo& v, const Input& in, std::size_t index);
 
 /// Description of a bound for docs and messages: "> 0", ">= 0", "0..20", "" when none.
