@@ -19,6 +19,7 @@
 #include "frate/output.hpp"
 #include "frate/pictures.hpp"
 #include "frate/run.hpp"
+#include "frate/track_geometry.hpp"
 #include "sweep_command.hpp"
 
 namespace fs = std::filesystem;
@@ -70,18 +71,54 @@ std::ofstream open_out(const fs::path& p) {
   return f;
 }
 
+// frate run --track FILE --speed-mph V: the deck's EXCIT track variables (docs/track.md)
+struct TrackOptions {
+  std::string file;
+  std::optional<double> speed_mph;
+  bool every_step = false;
+};
+
+void apply_track_options(frate::Input& input, const TrackOptions& t) {
+  if (!t.file.empty()) {
+    // relative to where the command runs: made absolute, since TRACK resolves against the deck
+    input.excit.track = fs::absolute(t.file).lexically_normal().string();
+    input.lines["TRACK"] = 0;
+  }
+  if (t.speed_mph) {
+    input.excit.tspeed = *t.speed_mph;
+    input.lines["TSPEED"] = 0;
+  }
+}
+
+// the input listing, with the track file's statistics when the deck names one
+std::string listing_head(const frate::Input& input, frate::Fidelity fid) {
+  std::string head = frate::input_listing(input, mode_line(fid));
+  if (!input.excit.track.empty()) {
+    (void)frate::make_track_rail_input(input);  // the file reads and covers the run
+    head += frate::track_listing(frate::read_track_geometry(frate::resolve_track_path(input))) + "\n";
+  }
+  return head;
+}
+
 int cmd_check(const Common& c) {
   const frate::Fidelity fid = parse_fidelity(c.compat);
   const frate::Input input = frate::read_input(c.deck, parse_program(c.program));
-  std::cout << frate::input_listing(input, mode_line(fid));
+  std::cout << listing_head(input, fid);
   return ok;
 }
 
-int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
+int cmd_run(const Common& c, const std::string& out_dir, bool quiet, const TrackOptions& track) {
   const frate::Fidelity fid = parse_fidelity(c.compat);
-  const frate::Input input = frate::read_input(c.deck, parse_program(c.program));
+  frate::Input input = frate::read_input(c.deck, parse_program(c.program));
+  apply_track_options(input, track);
   const frate::CompatProfile profile = frate::compat_profile(fid, input.program);
-  const std::string head = frate::input_listing(input, mode_line(fid));
+  const std::string head = listing_head(input, fid);
+  if (!input.excit.track.empty()) {
+    // until the model takes a RailInput (the core issue), a track run would silently use SINEIN/RECSIN
+    throw frate::InputError({input.source, 0, 0, "EXCIT", "TRACK"},
+                            "the track file reads and covers the run, but this build's engine cannot run on it yet "
+                            "(it needs the rail-input core); use frate check to see its listing");
+  }
 
   // the listing file gets the input echo before the run starts, so that a run
   // that fails keeps what was already written
@@ -98,7 +135,16 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
 
   const frate::Model model = frate::build_model(input, profile);
   frate::RunOptions options = frate::default_run_options(input);
-  options.print_every_steps = frate::print_interval_steps(input);
+  options.print_every_steps = track.every_step ? 1 : frate::print_interval_steps(input);
+  if (track.every_step) {
+    // a run is held in memory: the same bound on stored frames as validate()'s
+    const double frames = (input.contrl.stoptm - input.contrl.startm) / input.contrl.deltat + 1.0;
+    if (frames > 2.0e6)
+      throw frate::InputError({input.source, 0, 0, "CONTRL", "STOPTM"},
+                              fmt::format("--every-step would store {:.0f} frames, more than 2,000,000: shorten "
+                                          "STOPTM - STARTM or drop --every-step",
+                                          frames));
+  }
   const frate::Results results = frate::run(model, options);
 
   const auto channels = frate::selected_channels(input);
@@ -158,6 +204,12 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir,
                   "write listing.txt, timehistory.csv, summary.json and plots/ into this folder");
   run->add_flag("--quiet", quiet, "print nothing on standard output");
+  TrackOptions track_opts;
+  run->add_option("--track", track_opts.file, "run on this track geometry file (EXCIT TRACK, docs/track.md)")
+      ->check(CLI::ExistingFile);
+  run->add_option("--speed-mph", track_opts.speed_mph, "train speed on the track, mph (EXCIT TSPEED)");
+  run->add_flag("--every-step", track_opts.every_step,
+                "store and write every integration step (timehistory.csv at the integration rate), not IPRINT's");
 
   int sweep_exit = ok;
   add_sweep_command(app, sweep_exit);
@@ -171,7 +223,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*check) return cmd_check(check_opts);
-    if (*run) return cmd_run(run_opts, out_dir, quiet);
+    if (*run) return cmd_run(run_opts, out_dir, quiet, track_opts);
     return sweep_exit;
   } catch (const frate::InputError& e) {
     std::cerr << "frate: " << e.what() << '\n';

@@ -23,6 +23,7 @@
 #include "frate/pictures.hpp"
 #include "frate/sweep.hpp"
 #include "frate/track.hpp"
+#include "track_command.hpp"
 
 namespace fs = std::filesystem;
 
@@ -225,13 +226,23 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   sweep->callback([sweep_args, &exit_code] { exit_code = cmd_sweep(*sweep_args); });
 
   auto track_args = std::make_shared<TrackArgs>();
-  auto* track = app.add_subcommand("track", "print the EXCIT (RECSIN) inputs of jointed track at a speed");
-  track->add_option("--speed-mph", track_args->speed_mph, "train speed, mph")->required();
+  auto* track = app.add_subcommand(
+      "track", "print the EXCIT (RECSIN) inputs of jointed track at a speed; `track random` writes a random track");
+  auto* speed = track->add_option("--speed-mph", track_args->speed_mph, "train speed, mph");
   track->add_option("--rail-length-ft", track_args->rail_length_ft, "rail length, ft")->capture_default_str();
   track->add_option("--joints", track_args->joints, "staggered or square")
       ->check(CLI::IsMember({"staggered", "square"}, CLI::ignore_case))
       ->capture_default_str();
   track->add_option("--deck", track_args->deck, "deck whose truck spacing L to use")->check(CLI::ExistingFile);
   track->add_option("--truck-spacing-in", track_args->truck_spacing_in, "truck spacing L, in (instead of --deck)");
-  track->callback([track_args, &exit_code] { exit_code = cmd_track(*track_args); });
+  auto* random = add_track_random_command(*track, exit_code);
+  track->callback([track_args, speed, random, &exit_code] {
+    if (random->parsed()) return;  // `frate track random` ran its own callback
+    if (speed->count() == 0) {
+      std::cerr << "frate track: --speed-mph is required (or use `frate track random`)\n";
+      exit_code = input_error;
+      return;
+    }
+    exit_code = cmd_track(*track_args);
+  });
 }

@@ -144,6 +144,13 @@ void excit_section(Listing& out, const Input& in) {
   out.line(fmt::format("HUNT = {}   FCRB = {}   FCRA = {}", logical(e.hunt), fcrb, fcra));
   out.line(fmt::format("PHASB = {}   PHASA = {}", fortran_f(e.phasb, 4), fortran_f(e.phasa, 4)));
   out.line();
+  if (!e.track.empty()) {
+    // frate extension (docs/track.md): the file's statistics follow the listing
+    out.line(fmt::format("TRACK = '{}'", e.track));
+    out.line(fmt::format("TSPEED = {}MPH   TACCEL = {}MPH/SEC   TSTART = {}FT   TWBASE = {}IN", fortran_f(e.tspeed, 4),
+                         fortran_f(e.taccel, 4), fortran_f(e.tstart, 4), fortran_f(e.twbase, 4)));
+    out.line();
+  }
 }
 
 void vehic_section(Listing& out, const Input& in) {

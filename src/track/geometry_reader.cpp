@@ -153,16 +153,14 @@ TrackGeometry parse_track_geometry(std::string_view text, const std::string& fil
         const std::size_t us = cell.rfind('_');
         const std::string name = us == std::string::npos ? cell : cell.substr(0, us);
         const std::string unit = us == std::string::npos ? std::string() : cell.substr(us + 1);
+        // a known name without a unit
+        if (std::any_of(known.begin(), known.end(), [&](const Known& x) { return x.name == cell; }))
+          throw fail(line_no, f.column, f.text,
+                     fmt::format("column '{}' has no unit: write {}_{}", f.text, cell,
+                                 cell == "distance" ? "ft or _m" : "in or _mm"));
         const auto k = std::find_if(known.begin(), known.end(), [&](const Known& x) { return x.name == name; });
-        if (k == known.end()) {
-          // the whole cell may be a known name without a unit
-          const bool bare = std::any_of(known.begin(), known.end(), [&](const Known& x) { return x.name == cell; });
-          if (bare)
-            throw fail(line_no, f.column, f.text,
-                       fmt::format("column '{}' has no unit: write {}_{}", f.text, cell,
-                                   cell == "distance" ? "ft or _m" : "in or _mm"));
+        if (k == known.end())
           throw fail(line_no, f.column, f.text, fmt::format("unknown column '{}': {}", f.text, layouts_text));
-        }
         double factor = 0.0;
         if (k->slot < 0) {
           if (unit == "ft") factor = in_per_ft;

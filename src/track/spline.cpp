@@ -109,8 +109,8 @@ std::size_t CubicSpline::interval(double xq) const {
 void CubicSpline::evaluate(std::size_t c, double xq, double& value, double& slope) const {
   const std::vector<double>& y = y_[c];
   const std::vector<double>& m = m_[c];
-  if (xq <= x_.front()) { value = y.front(); slope = 0.0; return; }
-  if (xq >= x_.back()) { value = y.back(); slope = 0.0; return; }
+  if (xq < x_.front()) { value = y.front(); slope = 0.0; return; }
+  if (xq > x_.back()) { value = y.back(); slope = 0.0; return; }
   const std::size_t i = interval(xq);
   const double h = x_[i + 1] - x_[i];
   const double t = (xq - x_[i]) / h;

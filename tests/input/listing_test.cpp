@@ -154,6 +154,10 @@ void expect_every_value_listed(const Input& in) {
   int checked = 0;
   for (const auto& v : detail::variable_table()) {
     if (!v.in(in.program)) continue;
+    // the track extensions are listed only with a TRACK (docs/track.md)
+    if (v.name == "TRACK" || ((v.name == "TSPEED" || v.name == "TACCEL" || v.name == "TSTART" || v.name == "TWBASE") &&
+                              in.excit.track.empty()))
+      continue;
     const std::size_t n = static_cast<std::size_t>(v.extent(in.program).size());
     std::vector<std::string> got;
     std::vector<std::size_t> order(n);

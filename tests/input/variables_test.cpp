@@ -42,7 +42,9 @@ TEST(InputTable, HoldsEveryVariableOfTheTablesAndErrata) {
       "CCP6", "CCP12", "KLSB", "KLSA", "CLSB", "CLSA", "KFCB", "KFCA", "XZKMOM", "XRKMOM", "XZCMOM", "XRCMOM",
       "FFSB", "FFSA", "CHSB", "CHSA", "MLAD", "INLAD", "HL", "DLAD", "RLAD", "BX", "BY", "BZ", "KLAD", "CLAD",
       // Table 3-5
-      "NMODES", "ZETA", "RF", "NLOC", "COEF"};
+      "NMODES", "ZETA", "RF", "NLOC", "COEF",
+      // frate extensions: track geometry (docs/track.md)
+      "TRACK", "TSPEED", "TACCEL", "TSTART", "TWBASE"};
   std::set<std::string> in_table;
   for (const auto& v : detail::variable_table()) in_table.emplace(v.name);
   for (const auto& name : expected) EXPECT_TRUE(in_table.count(name)) << name;

@@ -1,0 +1,70 @@
+// frate track random: an FRA-class random track geometry file (docs/track.md §3).
+
+#include "track_command.hpp"
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "frate/errors.hpp"
+#include "frate/track.hpp"
+#include "frate/track_random.hpp"
+
+namespace {
+
+enum Exit { ok = 0, other = 1, input_error = 2 };
+
+struct RandomArgs {
+  frate::RandomTrackSpec spec;
+  std::string out;
+  std::string joints;  // empty: none
+};
+
+int cmd_random(const RandomArgs& a) {
+  try {
+    frate::RandomTrackSpec sp = a.spec;
+    if (!a.joints.empty()) {
+      sp.joints = true;
+      sp.joint_layout = frate::parse_joints(a.joints);
+    }
+    const frate::TrackGeometry g = frate::random_track(sp);
+    const std::string comment = fmt::format(
+        "frate track random: FRA class {}, {} ft at {} ft, seed {}, wavelengths {} to {} ft{}", sp.track_class,
+        sp.length_ft, sp.spacing_ft, sp.seed, sp.min_wavelength_ft, sp.max_wavelength_ft,
+        sp.joints ? fmt::format(", {} joints {} in deep every {} ft", frate::joints_name(sp.joint_layout),
+                                sp.joint_depth_in, sp.rail_length_ft)
+                  : std::string());
+    frate::write_track_csv(g, a.out, comment);
+    std::cout << fmt::format("wrote {}: {} samples, {:.1f} ft\n", a.out, g.s_in.size(), g.length_in() / 12.0);
+    return ok;
+  } catch (const frate::InputError& e) {
+    std::cerr << "frate: " << e.what() << '\n';
+    return input_error;
+  } catch (const std::exception& e) {
+    std::cerr << "frate: " << e.what() << '\n';
+    return other;
+  }
+}
+
+}  // namespace
+
+CLI::App* add_track_random_command(CLI::App& track, int& exit_code) {
+  auto a = std::make_shared<RandomArgs>();
+  auto* r = track.add_subcommand("random", "write an FRA-class random track geometry file (docs/track.md)");
+  r->add_option("--class", a->spec.track_class, "FRA track class 1..6")->required()->check(CLI::Range(1, 6));
+  r->add_option("--length-ft", a->spec.length_ft, "route length, ft")->required();
+  r->add_option("--seed", a->spec.seed, "random seed: the same seed gives the same file")->required();
+  r->add_option("--out", a->out, "the CSV to write")->required();
+  r->add_option("--spacing-ft", a->spec.spacing_ft, "sample spacing, ft")->capture_default_str();
+  r->add_option("--min-wavelength-ft", a->spec.min_wavelength_ft, "shortest wavelength, ft")->capture_default_str();
+  r->add_option("--max-wavelength-ft", a->spec.max_wavelength_ft, "longest wavelength, ft")->capture_default_str();
+  r->add_option("--joints", a->joints, "bolted joints on top: staggered or square")
+      ->check(CLI::IsMember({"staggered", "square"}, CLI::ignore_case));
+  r->add_option("--joint-depth-in", a->spec.joint_depth_in, "dip at each joint, in");
+  r->add_option("--rail-length-ft", a->spec.rail_length_ft, "rail length, ft")->capture_default_str();
+  r->callback([a, &exit_code] { exit_code = cmd_random(*a); });
+  return r;
+}

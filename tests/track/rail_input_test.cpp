@@ -1,0 +1,255 @@
+// GeometryRailInput: truck positions, the wheelbase mean, rates, the deck variables, and
+// the equivalence with RECSIN on the FRATX1 example's jointed track at 16 mph.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "frate/errors.hpp"
+#include "frate/track.hpp"
+#include "frate/track_geometry.hpp"
+#include "input/deck_util.hpp"
+#include "model/assembly.hpp"
+
+namespace frate {
+namespace {
+
+constexpr double pi = 3.141592653589793;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// a geometry of a smooth function per channel on a 1 ft grid
+TrackGeometry smooth_geometry(double length_ft) {
+  TrackGeometry g;
+  g.source = "smooth";
+  g.layout = TrackGeometry::Layout::per_rail;
+  for (int i = 0; i <= static_cast<int>(length_ft); ++i) {
+    const double s = 12.0 * i;
+    g.s_in.push_back(s);
+    g.columns[0].push_back(0.2 * std::sin(s / 300.0));       // left vertical
+    g.columns[1].push_back(0.1 * std::cos(s / 200.0));       // right vertical
+    g.columns[2].push_back(0.05 * std::sin(s / 400.0));      // left alignment
+    g.columns[3].push_back(0.05 * std::sin(s / 400.0) + 0.02);  // right alignment
+  }
+  return g;
+}
+
+TEST(TrackRailInput, TrucksSeeTheirOwnPositions) {
+  const TrackGeometry g = smooth_geometry(2000);
+  TrackRun run;
+  run.speed_in_per_s = 600.0;
+  run.accel_in_per_s2 = 20.0;
+  run.start_in = 1000.0;
+  run.truck_spacing_in = 480.0;
+  run.b_leads = true;
+  const GeometryRailInput in(g, run);
+  RailSample s;
+  const double t = 2.0;
+  in.evaluate(t, s);
+  const double sb = 1000.0 + 600.0 * t + 10.0 * t * t, sa = sb - 480.0, v = 600.0 + 20.0 * t;
+  EXPECT_NEAR(s.zi[0], 0.2 * std::sin(sb / 300.0), 1e-6);
+  EXPECT_NEAR(s.zi[1], 0.05 * std::sin(sb / 400.0) + 0.01, 1e-6);
+  EXPECT_NEAR(s.zi[2], 0.1 * std::cos(sb / 200.0), 1e-6);
+  EXPECT_NEAR(s.zi[3], 0.2 * std::sin(sa / 300.0), 1e-6);
+  EXPECT_NEAR(s.zi[5], 0.1 * std::cos(sa / 200.0), 1e-6);
+  EXPECT_NEAR(s.zid[0], 0.2 / 300.0 * std::cos(sb / 300.0) * v, 1e-6);
+  EXPECT_NEAR(s.zid[5], -0.1 / 200.0 * std::sin(sa / 200.0) * v, 1e-6);
+  EXPECT_EQ(s.creep[0], 0.0);
+
+  // A leading: the trucks swap places
+  run.b_leads = false;
+  RailSample r;
+  GeometryRailInput(g, run).evaluate(t, r);
+  EXPECT_NEAR(r.zi[3], s.zi[0], 1e-12);
+  EXPECT_NEAR(r.zi[0], s.zi[3], 1e-12);
+}
+
+TEST(TrackRailInput, AWheelbaseAveragesTheTwoAxles) {
+  const TrackGeometry g = smooth_geometry(2000);
+  TrackRun run;
+  run.speed_in_per_s = 500.0;
+  run.start_in = 3000.0;
+  run.truck_spacing_in = 400.0;
+  run.wheelbase_in = 66.0;
+  run.b_leads = true;
+  RailSample s;
+  GeometryRailInput(g, run).evaluate(0.0, s);
+  // mean of sin at ±w/2: sin(x)cos(w/2/300)
+  EXPECT_NEAR(s.zi[0], 0.2 * std::sin(3000.0 / 300.0) * std::cos(33.0 / 300.0), 1e-6);
+  EXPECT_NEAR(s.zid[0], 0.2 / 300.0 * std::cos(3000.0 / 300.0) * std::cos(33.0 / 300.0) * 500.0, 1e-6);
+}
+
+TEST(TrackRailInput, RatesAreTheTimeDerivative) {
+  const TrackGeometry g = smooth_geometry(3000);
+  TrackRun run;
+  run.speed_in_per_s = 700.0;
+  run.accel_in_per_s2 = -30.0;
+  run.start_in = 800.0;
+  run.truck_spacing_in = 486.0;
+  run.wheelbase_in = 70.0;
+  const GeometryRailInput in(g, run);
+  for (double t : {0.1, 1.3, 4.7}) {
+    RailSample a, b, c;
+    in.evaluate(t - 1e-5, a);
+    in.evaluate(t + 1e-5, b);
+    in.evaluate(t, c);
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(c.zid[i], (b.zi[i] - a.zi[i]) / 2e-5, 1e-5) << t << " " << i;
+  }
+}
+
+std::filesystem::path temp_dir() {
+  const auto d = std::filesystem::temp_directory_path() / fmt::format("frate_rail_input_{}", ::getpid());
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// the jointed track of RECSIN as a geometry file: each rail DIN·(|sin(π(s − c)/Lr + stagger)| − 1/2),
+// sampled every `h_ft`
+void write_jointed(const std::filesystem::path& p, double din, double c_ft, double lr_ft, double length_ft,
+                   double h_ft = 1.0) {
+  std::ofstream f(p);
+  f << "distance_ft,left_vertical_in,right_vertical_in,left_alignment_in,right_alignment_in\n";
+  for (int i = 0; i * h_ft <= length_ft; ++i) {
+    const double x = pi * (i * h_ft - c_ft) / lr_ft;
+    f << fmt::format("{},{:.10f},{:.10f},0,0\n", i * h_ft, din * (std::fabs(std::sin(x)) - 0.5),
+                     din * (std::fabs(std::sin(x + pi / 2)) - 0.5));
+  }
+}
+
+struct Deviation {
+  double zi = 0.0, zid = 0.0;  // worst relative RMS over the four vertical inputs
+};
+
+// relative RMS of track minus RECSIN, 0..STOPTM at every step
+Deviation compare(const Input& recsin_deck, const Input& track_deck) {
+  const Excitation x = detail::make_excitation(recsin_deck, 386.0886, 180.0 / pi);
+  const auto track = make_track_rail_input(track_deck);
+  std::array<double, 6> ez{}, ed{}, rz{}, rd{};
+  const int steps = static_cast<int>(std::lround(recsin_deck.contrl.stoptm / recsin_deck.contrl.deltat));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * recsin_deck.contrl.deltat;
+    double zi[6], zid[6], hunt[2];
+    x.evaluate(t, zi, zid, hunt);
+    RailSample s;
+    track->evaluate(t, s);
+    for (int i = 0; i < 6; ++i) {
+      ez[i] += (s.zi[i] - zi[i]) * (s.zi[i] - zi[i]);
+      ed[i] += (s.zid[i] - zid[i]) * (s.zid[i] - zid[i]);
+      rz[i] += zi[i] * zi[i];
+      rd[i] += zid[i] * zid[i];
+    }
+  }
+  Deviation d;
+  for (int i : {0, 2, 3, 5}) {
+    d.zi = std::max(d.zi, std::sqrt(ez[i] / rz[i]));
+    d.zid = std::max(d.zid, std::sqrt(ed[i] / rd[i]));
+  }
+  return d;
+}
+
+Input fradx1() { return parse_input(test::example("fradx1.nml"), FRATE_SOURCE_DIR "/examples/fradx1.nml"); }
+
+TEST(TrackRailInput, JointedTrackFileMatchesRecsinAt16MphALeading) {
+  // `frate track --speed-mph 16`: PHAS(4) = +180 L/Lr, the A truck meeting each joint
+  // L/V before the B truck, so the A truck leads
+  Input recsin = fradx1();
+  apply_jointed_track(recsin, JointedTrack{16.0, 39.0, Joints::staggered});
+  ASSERT_EQ(recsin.excit.amp[0], 1.0);
+  ASSERT_EQ(recsin.excit.amp[3], 1.0);
+  const auto dir = temp_dir();
+  // TSTART = 0: the A (leading) truck at L, the B truck at 0, where its phase is 0
+  write_jointed(dir / "jointed.csv", recsin.excit.din, 0.0, 39.0, 600.0);
+  Input track = fradx1();
+  track.excit.track = "jointed.csv";
+  track.source = (dir / "deck.nml").string();  // TRACK is relative to the deck's folder
+  track.excit.tspeed = 16.0;
+  track.excit.bfront = false;
+  const Deviation d = compare(recsin, track);
+  // the difference sits at the joints' cusps (a slope jump), which no smooth interpolant
+  // of 1 ft samples follows (docs/track.md §2): 0.70 % on ZI, 16 % on ZID at 1 ft
+  EXPECT_LT(d.zi, 0.0075);
+  EXPECT_LT(d.zid, 0.18);
+  // at 0.5 ft the cusp error shrinks as h^1.5 on ZI (under 0.5 %) and h^0.5 on ZID
+  write_jointed(dir / "jointed.csv", recsin.excit.din, 0.0, 39.0, 600.0, 0.5);
+  const Deviation fine = compare(recsin, track);
+  EXPECT_LT(fine.zi, 0.005);
+  EXPECT_LT(fine.zi, 0.45 * d.zi);
+  EXPECT_LT(fine.zid, 0.8 * d.zid);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TrackRailInput, JointedTrackFileMatchesRecsinBLeading) {
+  // B leading: the A truck meets each joint L/V after the B truck, PHAS(4) = -180 L/Lr
+  Input recsin = fradx1();
+  apply_jointed_track(recsin, JointedTrack{16.0, 39.0, Joints::staggered});
+  const double lag = 180.0 * (recsin.vehic.l / 12.0) / 39.0;
+  recsin.excit.phas[3] = -lag;
+  recsin.excit.phas[5] = -lag + 90.0;
+  const auto dir = temp_dir();
+  // the B (leading) truck at L at t = 0, where its phase is 0: cusps off the 1 ft grid
+  write_jointed(dir / "jointed_b.csv", recsin.excit.din, recsin.vehic.l / 12.0, 39.0, 600.0);
+  Input track = fradx1();
+  track.excit.track = (dir / "jointed_b.csv").string();
+  track.excit.tspeed = 16.0;
+  track.excit.bfront = true;
+  const Deviation d = compare(recsin, track);
+  EXPECT_LT(d.zi, 0.008);  // 0.74 %: the cusps fall between samples
+  EXPECT_LT(d.zid, 0.19);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TrackRailInput, TheRunIsRefusedWhenTheRouteIsShort) {
+  const auto dir = temp_dir();
+  write_jointed(dir / "short.csv", 0.25, 0.0, 39.0, 300.0);
+  Input in = fradx1();
+  in.excit.track = (dir / "short.csv").string();
+  in.excit.tspeed = 16.0;
+  in.excit.twbase = 66.0;
+  EXPECT_EQ(error_of([&] { make_track_rail_input(in); }),
+            fmt::format("{}:7: group EXCIT, variable TRACK: the track file '{}' covers 0.000 to 300.000 ft "
+                        "(300.000 ft); the run needs 0.000 to 491.867 ft (491.867 ft: the car, L = 486 in and "
+                        "TWBASE = 66 in, from TSTART = 0 ft, at 16 mph to STOPTM = 19 s)",
+                        in.source, in.excit.track));
+  in.excit.tspeed = 0.0;
+  EXPECT_EQ(error_of([&] { make_track_rail_input(in); }),
+            fmt::format("{}:7: group EXCIT, variable TSPEED: TRACK needs TSPEED > 0 (mph)", in.source));
+  in.excit.tspeed = 10.0;
+  in.excit.taccel = -1.0;
+  EXPECT_EQ(error_of([&] { make_track_rail_input(in); }),
+            fmt::format("{}:7: group EXCIT, variable TACCEL: the speed TSPEED + TACCEL t = 10 -1 t mph reaches 0 "
+                        "at t = 10.000 s, before STOPTM = 19 s",
+                        in.source));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TrackRailInput, DeckVariablesAreRead) {
+  const Input in =
+      parse_input(test::x1_deck({{5, "FQ=1.0, TRACK='route.csv', TSPEED=40., TACCEL=-0.5, TSTART=100., TWBASE=66.,"}}),
+                  "deck.nml");
+  EXPECT_EQ(in.excit.track, "route.csv");
+  EXPECT_EQ(in.excit.tspeed, 40.0);
+  EXPECT_EQ(in.excit.taccel, -0.5);
+  EXPECT_EQ(in.excit.tstart, 100.0);
+  EXPECT_EQ(in.excit.twbase, 66.0);
+  EXPECT_EQ(error_of([&] { parse_input(test::x1_deck({{5, "TRACK=1.5,"}}), "deck.nml"); }),
+            "deck.nml:5:7: group EXCIT, variable TRACK: wrong type: TRACK is a character constant ('...'), got "
+            "the real 1.5");
+  EXPECT_EQ(error_of([&] { parse_input(test::x1_deck({{5, "TSPEED='fast',"}}), "deck.nml"); }),
+            "deck.nml:5:8: group EXCIT, variable TSPEED: wrong type: TSPEED is real, got the character constant "
+            "'fast'");
+}
+
+}  // namespace
+}  // namespace frate
