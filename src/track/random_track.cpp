@@ -25,7 +25,7 @@ constexpr double m_per_ft = 0.3048;
 constexpr double cm2_per_in2 = 6.4516;
 
 InputError spec_error(const std::string& option, const std::string& problem) {
-  return InputError(SourceLocation{"", 0, 0, "track random", option}, problem);
+  return InputError(SourceLocation{"frate track random", 0, 0, "", "--" + option}, problem);
 }
 
 // the smallest 2^a 3^b 5^c 7^d >= n: sizes FFTW transforms fast

@@ -72,7 +72,7 @@ TEST(TrackPsd, ClassTableAndUnits) {
   const double sm = 0.25 * 0.5376 * 0.8245 * 0.8245 / (1.0 + 0.8245 * 0.8245);
   EXPECT_NEAR(fra_psd_in2_per_rad_per_ft(4, TrackQuantity::surface, 0.3048), sm / 0.3048 / 6.4516, 1e-15);
   EXPECT_EQ(fra_class(6).a_a, 0.0339);
-  EXPECT_EQ(error_of([] { fra_class(7); }), "<input>: group track random, variable class: FRA track class 7 is not one of 1..6");
+  EXPECT_EQ(error_of([] { fra_class(7); }), "frate track random: variable --class: FRA track class 7 is not one of 1..6");
 }
 
 // each class and quantity: mean Welch PSD over seeds within ±1.5 dB of the formula
@@ -188,16 +188,16 @@ TEST(TrackRandom, BadSpecsAreRefused) {
   RandomTrackSpec sp;
   sp.spacing_ft = 1.0;
   EXPECT_EQ(error_of([&] { random_track(sp); }),
-            "<input>: group track random, variable min-wavelength-ft: the shortest wavelength 1.5 ft needs a "
+            "frate track random: variable --min-wavelength-ft: the shortest wavelength 1.5 ft needs a "
             "spacing below 0.75 ft (two samples per wavelength), not 1 ft");
   sp = RandomTrackSpec{};
   sp.length_ft = 1.0;
   EXPECT_EQ(error_of([&] { random_track(sp); }),
-            "<input>: group track random, variable length-ft: the length must be at least 4 samples (2 ft), not 1");
+            "frate track random: variable --length-ft: the length must be at least 4 samples (2 ft), not 1");
   sp = RandomTrackSpec{};
   sp.max_wavelength_ft = 1.0;
   EXPECT_EQ(error_of([&] { random_track(sp); }),
-            "<input>: group track random, variable min-wavelength-ft: the band 1.5..1 ft is empty: need 0 < min < max");
+            "frate track random: variable --min-wavelength-ft: the band 1.5..1 ft is empty: need 0 < min < max");
 }
 
 }  // namespace
