@@ -1,6 +1,7 @@
 // The frate command. Only this layer turns frate::Error into messages and exit
 // codes: 0 success, 2 input error, 3 numerical failure, 1 anything else.
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,8 @@
 #include "frate/output.hpp"
 #include "frate/pictures.hpp"
 #include "frate/run.hpp"
+#include "frate/atomic_file.hpp"
+#include "outputs_guard.hpp"
 #include "sweep_command.hpp"
 
 namespace fs = std::filesystem;
@@ -64,61 +67,76 @@ void add_common(CLI::App* cmd, Common& c) {
       ->check(CLI::IsMember({"1981"}));
 }
 
-std::ofstream open_out(const fs::path& p) {
-  std::ofstream f(p);
-  if (!f) throw frate::IoError(fmt::format("cannot write {}", p.string()));
-  return f;
-}
+// the files `frate run --out` writes, summary.json last
+const std::vector<std::string> k_run_outputs = {"listing.txt", "timehistory.csv", "summary.json", "plots"};
 
 int cmd_check(const Common& c) {
   const frate::Fidelity fid = parse_fidelity(c.compat);
   const frate::Input input = frate::read_input(c.deck, parse_program(c.program));
   std::cout << frate::input_listing(input, mode_line(fid));
+  frate::cli::flush_stdout();
   return ok;
 }
 
-int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
+// summary.json's "status": complete, interrupted or failed (written last, so a
+// summary.json that says complete vouches for the files beside it)
+void write_summary(const fs::path& dir, nlohmann::json j, const char* status) {
+  j["status"] = status;
+  frate::write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
+}
+
+int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force) {
   const frate::Fidelity fid = parse_fidelity(c.compat);
   const frate::Input input = frate::read_input(c.deck, parse_program(c.program));
   const frate::CompatProfile profile = frate::compat_profile(fid, input.program);
   const std::string head = frate::input_listing(input, mode_line(fid));
+  const fs::path out(out_dir);
 
-  // the listing file gets the input echo before the run starts, so that a run
-  // that fails keeps what was already written
-  std::ofstream listing_file;
   if (!out_dir.empty()) {
-    std::error_code ec;
-    fs::create_directories(out_dir, ec);
-    if (ec) throw frate::IoError(fmt::format("cannot create {}: {}", out_dir, ec.message()));
-    listing_file = open_out(fs::path(out_dir) / "listing.txt");
-    listing_file << head << std::flush;
+    frate::cli::prepare_output_dir(out, k_run_outputs, {c.deck}, force);
   } else if (!quiet) {
-    std::cout << head << std::flush;
+    std::cout << head;
+    frate::cli::flush_stdout();
   }
 
-  const frate::Model model = frate::build_model(input, profile);
-  frate::RunOptions options = frate::default_run_options(input);
-  options.print_every_steps = frate::print_interval_steps(input);
-  const frate::Results results = frate::run(model, options);
+  // a run that cannot start (statics) still leaves its listing and a failed summary
+  frate::cli::install_interrupt_handlers();
+  frate::Results results;
+  std::optional<frate::Model> model;
+  try {
+    model.emplace(frate::build_model(input, profile));
+    frate::RunOptions options = frate::default_run_options(input);
+    options.print_every_steps = frate::print_interval_steps(input);
+    options.cancel = frate::cli::interrupt_flag();
+    results = frate::run(*model, options);
+  } catch (const frate::NumericalError& e) {
+    if (!out_dir.empty()) {
+      frate::write_file_atomically(out / "listing.txt", head);
+      write_summary(out, nlohmann::json{{"program", std::string(frate::program_name(input.program))},
+                                        {"failure", {{"t", e.time()}, {"dof", e.dof()}, {"message", e.what()}}}},
+                    "failed");
+    }
+    throw;
+  }
 
   const auto channels = frate::selected_channels(input);
-  const frate::TimeHistory th = frate::tabulate(model, results, channels);
-  std::string body = frate::run_listing(model, results);
+  const frate::TimeHistory th = frate::tabulate(*model, results, channels);
+  std::string body = frate::run_listing(*model, results);
   if (!results.failure) body += frate::printer_plots(input, th);
+  const char* status = results.failure ? "failed" : results.interrupted ? "interrupted" : "complete";
 
   if (!out_dir.empty()) {
-    listing_file << body << std::flush;
+    // each file whole or absent; summary.json last
     {
-      auto csv = open_out(fs::path(out_dir) / "timehistory.csv");
-      frate::write_csv(th, csv);
+      frate::AtomicFile csv(out / "timehistory.csv");
+      frate::write_csv(th, csv.stream());
+      csv.commit();
     }
-    {
-      auto js = open_out(fs::path(out_dir) / "summary.json");
-      js << frate::summary_json(input, profile, results, th).dump(2) << '\n';
-    }
+    frate::write_file_atomically(out / "listing.txt", head + body);
     std::vector<std::string> pics;
     if (frate::have_pictures() && !th.t.empty())
-      pics = frate::write_group_pictures(input, th, (fs::path(out_dir) / "plots").string());
+      pics = frate::write_group_pictures(input, th, (out / "plots").string());
+    write_summary(out, frate::summary_json(input, profile, results, th), status);
     if (!quiet) {
       std::cout << fmt::format("wrote {}/listing.txt, timehistory.csv ({} rows, {} channels), summary.json",
                                out_dir, th.t.size(), th.series.size());
@@ -128,10 +146,18 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
   } else if (!quiet) {
     std::cout << body;
   }
+  frate::cli::flush_stdout();
 
   if (results.failure) {
     std::cerr << fmt::format("frate: {} (the outputs hold the run up to then)\n", results.failure->message);
     return numerical;
+  }
+  if (results.interrupted) {
+    std::cerr << fmt::format("frate: interrupted by {} at t = {:.4f} s; the outputs hold the run up to then{}\n",
+                             frate::cli::interrupt_signal() == SIGTERM ? "SIGTERM" : "SIGINT",
+                             th.t.empty() ? 0.0 : th.t.back(),
+                             out_dir.empty() ? "" : " (summary.json says \"interrupted\")");
+    return frate::cli::interrupted_exit_code();
   }
   return ok;
 }
@@ -139,12 +165,15 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // a file over the size limit (ulimit -f) is a write error to report, not a kill
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"frate: freight car response analysis (FRATX1 boxcar, FRATF1 trailer on flatcar)"};
   app.set_version_flag("--version", std::string("frate ") + FRATE_VERSION);
   app.require_subcommand(1);
   app.footer(
       "Exit status: 0 success, 2 input error (file, line, group and variable named), "
-      "3 numerical failure (time and DOF named; outputs so far kept), 1 anything else.");
+      "3 numerical failure (time and DOF named; outputs so far kept), 130 / 143 interrupted by SIGINT / SIGTERM "
+      "(outputs so far kept, summary.json says \"interrupted\"), 1 anything else (a write error names the file).");
 
   Common check_opts;
   auto* check = app.add_subcommand("check", "validate a deck and print its input listing");
@@ -158,6 +187,9 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir,
                   "write listing.txt, timehistory.csv, summary.json and plots/ into this folder");
   run->add_flag("--quiet", quiet, "print nothing on standard output");
+  bool force = false;
+  run->add_flag("--force", force,
+                "replace another run's outputs in the --out folder (default: refuse); an input is never replaced");
 
   int sweep_exit = ok;
   add_sweep_command(app, sweep_exit);
@@ -171,7 +203,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*check) return cmd_check(check_opts);
-    if (*run) return cmd_run(run_opts, out_dir, quiet);
+    if (*run) return cmd_run(run_opts, out_dir, quiet, force);
     return sweep_exit;
   } catch (const frate::InputError& e) {
     std::cerr << "frate: " << e.what() << '\n';

@@ -5,7 +5,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,11 +20,13 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "frate/atomic_file.hpp"
 #include "frate/errors.hpp"
 #include "frate/input.hpp"
 #include "frate/pictures.hpp"
 #include "frate/sweep.hpp"
 #include "frate/track.hpp"
+#include "outputs_guard.hpp"
 
 namespace fs = std::filesystem;
 
@@ -39,6 +43,8 @@ struct SweepArgs {
   bool quiet = false;
   bool no_progress = false;
   bool strict = false;
+  bool force = false;
+  bool resume = false;
 };
 
 struct TrackArgs {
@@ -79,17 +85,26 @@ int guarded(bool speak, F&& body) {
   }
 }
 
-std::ofstream open_out(const fs::path& p) {
-  std::ofstream f(p);
-  if (!f) throw frate::IoError(fmt::format("cannot write {}", p.string()));
-  return f;
-}
-
 std::string case_values(const frate::Study& study, const frate::Case& c) {
   std::string s;
   for (std::size_t j = 0; j < study.variables.size() && j < c.values.size(); ++j)
     s += fmt::format("{}{}={}", j ? ", " : "", study.variables[j].name, c.values[j]);
   return s;
+}
+
+// the files a sweep writes in its folder: study.csv, study.json, metric_*.png/svg
+std::vector<std::string> sweep_output_names(const fs::path& dir, bool with_csv) {
+  std::vector<std::string> names{"study.json"};
+  if (with_csv) names.push_back("study.csv");
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) {
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string n = e.path().filename().string();
+      const std::string ext = e.path().extension().string();
+      if (n.rfind("metric_", 0) == 0 && (ext == ".png" || ext == ".svg")) names.push_back(n);
+    }
+  }
+  return names;
 }
 
 int cmd_sweep(const SweepArgs& a) {
@@ -105,9 +120,42 @@ int cmd_sweep(const SweepArgs& a) {
   return guarded(root, [&]() -> int {
     const frate::Input base = frate::read_input(a.deck, parse_program(a.program));
     const frate::Study study = frate::read_study(a.study);
-    const std::vector<frate::Case> cases = frate::expand_cases(study);
+    const frate::CaseSource cases(study);  // made on demand, nothing up front
     const std::vector<frate::MetricInfo> infos = frate::describe_metrics(study, base.program);
     const frate::CaseRunner runner = frate::make_case_runner(base, study);
+    const fs::path out(a.out);
+    const fs::path csv_path = out / "study.csv";
+
+    // the folder: never an input; another study's files only with --force;
+    // --resume keeps study.csv and continues it
+    std::vector<frate::CaseResult> earlier;
+    if (root) {
+      frate::cli::prepare_output_dir(out, sweep_output_names(out, !a.resume), {a.deck, a.study}, a.force || a.resume);
+      std::error_code ec;
+      if (a.resume && fs::exists(csv_path, ec)) {
+        earlier = frate::read_study_csv_results(frate::read_input_file(csv_path.string(), "study.csv"),
+                                                csv_path.string(), study, cases);
+      }
+      // study.csv holds the header and the cases done, then grows a row per case
+      std::string text = frate::study_csv_header(study);
+      for (const frate::CaseResult& r : earlier)
+        text += frate::study_csv_row(study, cases.at(static_cast<std::size_t>(r.id) - 1), &r);
+      frate::write_file_atomically(csv_path, text);
+    }
+    std::vector<bool> done(cases.size(), false);
+    for (const frate::CaseResult& r : earlier) done[static_cast<std::size_t>(r.id) - 1] = true;
+    // every rank must skip the same cases: rank 0 read them, the others read the same file
+    if (mpi && !root && a.resume) {
+      std::error_code ec;
+      if (fs::exists(csv_path, ec)) {
+        for (const auto& r : frate::read_study_csv_results(frate::read_input_file(csv_path.string(), "study.csv"),
+                                                           csv_path.string(), study, cases))
+          done[static_cast<std::size_t>(r.id) - 1] = true;
+      }
+    }
+    if (mpi) mpi->barrier();
+    std::size_t todo = 0;
+    for (bool d : done) todo += !d;
 
     int jobs = a.jobs;
     if (jobs <= 0) {
@@ -116,56 +164,79 @@ int cmd_sweep(const SweepArgs& a) {
     }
     const int ranks = mpi ? mpi->size() : 1;
     if (root && !a.quiet)
-      std::cerr << fmt::format("frate sweep: {} cases of {} ({} design), {} rank{} x {} worker{}\n", cases.size(),
-                               a.study, frate::design_name(study.design), ranks, ranks == 1 ? "" : "s", jobs,
-                               jobs == 1 ? "" : "s");
+      std::cerr << fmt::format("frate sweep: {} cases of {} ({} design){}, {} rank{} x {} worker{}\n", cases.size(),
+                               a.study, frate::design_name(study.design),
+                               earlier.empty() ? std::string() : fmt::format(", {} done before, {} to run", earlier.size(), todo),
+                               ranks, ranks == 1 ? "" : "s", jobs, jobs == 1 ? "" : "s");
 
     // progress on standard error, rank 0 only
     const bool show = root && !a.quiet && !a.no_progress;
-    frate::ProgressMeter meter(std::cerr, isatty(fileno(stderr)) != 0, static_cast<int>(cases.size()));
+    frate::ProgressMeter meter(std::cerr, isatty(fileno(stderr)) != 0, static_cast<int>(todo));
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     frate::ProgressTick tick;
-    if (show) tick = [&](int done) { meter.update(done, elapsed()); };
+    if (show) tick = [&](int n) { meter.update(n, elapsed()); };
 
-    const std::vector<frate::CaseResult> results =
-        mpi ? mpi->run_cases(cases, runner, jobs, tick) : frate::run_cases(cases, runner, jobs, tick);
-    if (show) meter.finish(static_cast<int>(cases.size()), elapsed());
-    if (!root) return ok;
+    // each finished case is appended to study.csv at once (rank 0 writes)
+    frate::cli::install_interrupt_handlers();
+    std::unique_ptr<frate::AppendFile> rows;
+    if (root) rows = std::make_unique<frate::AppendFile>(csv_path);
+    std::optional<frate::IoError> write_error;
+    frate::SweepHooks hooks;
+    hooks.cancel = frate::cli::interrupt_flag();
+    hooks.skip = [&done](int id) { return done[static_cast<std::size_t>(id) - 1]; };
+    if (root) {
+      hooks.finished = [&](const frate::CaseResult& r) {
+        if (write_error) return;
+        try {
+          rows->append(frate::study_csv_row(study, cases.at(static_cast<std::size_t>(r.id) - 1), &r));
+        } catch (const frate::IoError& e) {
+          write_error = e;
+        }
+      };
+    }
+    std::vector<frate::CaseResult> results = mpi ? mpi->run_case_source(cases, runner, jobs, tick, hooks)
+                                                 : frate::run_case_source(cases, runner, jobs, tick, hooks);
+    if (show) meter.finish(static_cast<int>(results.size()), elapsed());
+    if (!root) return frate::cli::interrupt_signal() ? frate::cli::interrupted_exit_code() : ok;
+    rows->close();
+    if (write_error) throw *write_error;
 
-    // outputs
-    std::error_code ec;
-    fs::create_directories(a.out, ec);
-    if (ec) throw frate::IoError(fmt::format("cannot create {}: {}", a.out, ec.message()));
-    {
-      auto csv = open_out(fs::path(a.out) / "study.csv");
-      frate::write_study_csv(study, cases, results, csv);
-    }
-    {
-      auto js = open_out(fs::path(a.out) / "study.json");
-      js << frate::study_json(study, a.deck, infos, cases, results).dump(2) << '\n';
-    }
-    std::vector<std::string> plots;
-    if (frate::is_one_dimensional(study)) {
-      if (frate::have_pictures()) plots = frate::write_metric_plots(study, infos, cases, results, a.out);
-      else if (!a.quiet) std::cerr << "frate sweep: built without PLplot, no plots\n";
-    }
+    // the outputs, whole, in case order; study.json last
+    for (frate::CaseResult& r : earlier) results.push_back(std::move(r));
+    const bool complete = results.size() == cases.size();
+    const frate::StudyOutputs written =
+        frate::write_study_outputs(study, a.deck, infos, cases, results, a.out, complete, true);
+    if (complete && frate::is_one_dimensional(study) && !frate::have_pictures() && !a.quiet)
+      std::cerr << "frate sweep: built without PLplot, no plots\n";
 
     // the failed cases
-    int failed = 0;
-    for (std::size_t i = 0; i < results.size(); ++i) {
-      const frate::CaseResult& r = results[i];
+    std::sort(results.begin(), results.end(), [](const auto& x, const auto& y) { return x.id < y.id; });
+    int listed = 0;
+    for (const frate::CaseResult& r : results) {
       if (r.status == frate::CaseStatus::ok) continue;
-      if (++failed <= 20 && !a.quiet)
-        std::cerr << fmt::format("frate sweep: case {} ({}) {}: {}\n", r.id, case_values(study, cases[i]),
+      if (++listed <= 20 && !a.quiet)
+        std::cerr << fmt::format("frate sweep: case {} ({}) {}: {}\n", r.id,
+                                 case_values(study, cases.at(static_cast<std::size_t>(r.id) - 1)),
                                  frate::case_status_name(r.status), r.message);
     }
+    const int failed = written.failed;
     if (failed > 20 && !a.quiet) std::cerr << fmt::format("frate sweep: ... and {} more failed cases\n", failed - 20);
-    if (!a.quiet)
+    if (!complete) {
+      std::cerr << fmt::format("frate sweep: interrupted by {}: {} of {} cases done, kept in {}/study.csv; "
+                               "run the same command with --resume to finish\n",
+                               frate::cli::interrupt_signal() == SIGTERM ? "SIGTERM" : "SIGINT", results.size(),
+                               cases.size(), a.out);
+      return frate::cli::interrupted_exit_code();
+    }
+    if (!a.quiet) {
       std::cout << fmt::format("{} cases: {} ok, {} failed; wrote {}/study.csv, study.json{}\n", results.size(),
                                results.size() - static_cast<std::size_t>(failed), failed, a.out,
-                               plots.empty() ? std::string()
-                               : fmt::format(", {} plot{} (PNG + SVG)", plots.size(), plots.size() == 1 ? "" : "s"));
+                               written.plots.empty() ? std::string()
+                               : fmt::format(", {} plot{} (PNG + SVG)", written.plots.size(),
+                                             written.plots.size() == 1 ? "" : "s"));
+      frate::cli::flush_stdout();
+    }
     return a.strict && failed > 0 ? numerical : ok;
   });
 }
@@ -187,7 +258,17 @@ int cmd_track(const TrackArgs& a) {
       spacing_in = deck->vehic.l;
     }
     if (a.truck_spacing_in) spacing_in = *a.truck_spacing_in;
-    const frate::RecsinInputs r = frate::jointed_track_excitation(track, spacing_in);
+    frate::RecsinInputs r;
+    try {
+      r = frate::jointed_track_excitation(track, spacing_in);
+    } catch (const frate::InputError& e) {
+      // the quantities came from the command line: name its option
+      const std::string& v = e.where().variable;
+      const std::string opt = v == "speed_mph" ? "--speed-mph" : v == "rail_length_ft" ? "--rail-length-ft"
+                              : a.truck_spacing_in                         ? "--truck-spacing-in"
+                                                                           : "L of " + a.deck;
+      throw frate::InputError({"frate track", 0, 0, "", opt}, e.problem());
+    }
     const double p2 = deck ? deck->excit.phas[1] : 0.0;
     const double p5 = deck ? deck->excit.phas[4] : 0.0;
     std::cout << fmt::format("! jointed track: {} mph = {:.4f} ft/s, {} ft rail, {} joints, L = {} in ({:.4f} ft)\n",
@@ -197,6 +278,7 @@ int cmd_track(const TrackArgs& a) {
     std::cout << fmt::format("FQ={:.4f}, FQDOT=0., BETA=0.,\n", r.fq_Hz);
     std::cout << fmt::format("PHAS= {:.1f}, {:.1f}, {:.1f}, {:.1f}, {:.1f}, {:.1f},\n", r.phas_deg[0], p2,
                              r.phas_deg[2], r.phas_deg[3], p5, r.phas_deg[5]);
+    frate::cli::flush_stdout();
     return ok;
   });
 }
@@ -222,6 +304,11 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   sweep->add_flag("--quiet", sweep_args->quiet, "print nothing but errors");
   sweep->add_flag("--no-progress", sweep_args->no_progress, "no progress line on standard error");
   sweep->add_flag("--strict", sweep_args->strict, "exit with 3 when any case failed (default: 0)");
+  sweep->add_flag("--force", sweep_args->force,
+                  "replace another study's outputs in the --out folder (default: refuse)");
+  sweep->add_flag("--resume", sweep_args->resume,
+                  "run only the cases the folder's study.csv lacks (after an interruption); "
+                  "the final study.csv is the one an uninterrupted run writes");
   sweep->callback([sweep_args, &exit_code] { exit_code = cmd_sweep(*sweep_args); });
 
   auto track_args = std::make_shared<TrackArgs>();

@@ -53,8 +53,21 @@ struct Deck {
   int last_line = 1;          // line count, for "missing group" messages
 };
 
+/// The documented limits of a deck (docs/reliability.md); anything longer is an
+/// error quoting its first 40 characters. The 1981 decks are 80-column cards
+/// and their names at most 6 letters, so these leave ample room.
+inline constexpr std::size_t k_max_line_chars = 4096;      // one line
+inline constexpr std::size_t k_max_name_chars = 31;        // a name (Fortran 90's limit)
+inline constexpr std::size_t k_max_constant_chars = 100;   // a number or logical as written
+inline constexpr std::size_t k_max_values = 100'000;       // constants in the whole deck
+inline constexpr std::size_t k_max_groups = 64;            // groups in the whole deck
+
+/// The first 40 characters of `s`, with "..." when there are more.
+std::string quote40(std::string_view s);
+
 /// Checks that `text` is text: no NUL or other control bytes (tab, CR, LF,
-/// FF, VT allowed), valid UTF-8. A leading UTF-8 byte order mark is allowed.
+/// FF, VT allowed), valid UTF-8, no line longer than k_max_line_chars
+/// characters. A leading UTF-8 byte order mark is allowed.
 /// Throws InputError at the first offending byte.
 void check_text(std::string_view text, const std::string& file_name);
 

@@ -14,6 +14,7 @@
 // so the results do not depend on the number of workers or ranks, nor on the
 // order in which the cases finish. docs/sweep.md describes the study file.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -65,6 +66,8 @@ struct StudyVariable {
 struct StudySetting {
   std::string name;  // deck variable, e.g. "STOPTM", "DEBUG"
   double value = 0.0;
+  bool boolean = false;  // given as true / false: only a LOGICAL variable takes it
+  int line = 0, column = 0;  // where in the study file, for messages
 };
 
 enum class Statistic {
@@ -103,6 +106,8 @@ struct Study {
   std::vector<MetricSpec> metrics;
 };
 
+/// A [set] entry given as a TOML boolean (true / false) must name a LOGICAL
+/// deck variable; make_case_runner() checks it.
 /// Parses a study file (TOML). The layout is in docs/sweep.md. Deck variable
 /// names are upper-cased but checked only against a deck (make_case_runner()).
 /// Throws InputError "FILE:LINE:COL: ...: problem" for anything it cannot
@@ -152,9 +157,10 @@ enum class CaseStatus {
   input_error,  // the case's deck was rejected (InputError)
   blow_up,      // the run failed numerically (Results::failure, NumericalError)
   error,        // anything else
+  failed,       // the run finished but a metric is not finite (NaN or infinite)
 };
 
-std::string_view case_status_name(CaseStatus s);  // "ok" "input_error" "blow_up" "error"
+std::string_view case_status_name(CaseStatus s);  // "ok" "input_error" "blow_up" "error" "failed"
 
 struct CaseResult {
   int id = 0;
@@ -178,7 +184,8 @@ using ProgressTick = std::function<void(int done)>;
 std::vector<CaseResult> run_cases(const std::vector<Case>& cases, const CaseRunner& runner,
                                   int jobs, const ProgressTick& tick = {});
 
-/// Runs one case through `runner`, turning an exception into a status.
+/// Runs one case through `runner`, turning an exception into a status, and a
+/// metric that is not finite into CaseStatus::failed naming the metric.
 CaseResult run_one_case(const Case& c, const CaseRunner& runner);
 
 /// The unit and title of each metric, from the channel table of the program.
@@ -217,6 +224,70 @@ struct RunDigest {
 std::vector<double> compute_metrics(const Study& study, const RunDigest& digest);
 
 // ---------------------------------------------------------------------------
+// lazy cases, interruption and resumption (docs/reliability.md)
+
+/// The cases of a study made on demand, so that a 10^7-case grid costs no
+/// memory before its first case: grid and zip cases are computed from their
+/// index; random cases replay the seeded generators (cached, so visiting the
+/// indices in increasing order costs O(1) each). Not safe to share between
+/// threads without a lock. Throws InputError as expand_cases() does.
+class CaseSource {
+ public:
+  explicit CaseSource(const Study& study);
+  std::size_t size() const { return n_; }
+  /// Case `index` (0-based); its id is index + 1.
+  Case at(std::size_t index) const;
+
+ private:
+  const Study* study_;
+  std::size_t n_ = 0;
+  mutable std::size_t next_random_ = 0;    // the index the generators stand at
+  mutable std::vector<SplitMix64> gens_;  // random: one per variable
+  void reset_random() const;
+};
+
+/// How a sweep may be stopped and what it does as each case finishes.
+struct SweepHooks {
+  /// When set and true, no further case starts; those running finish.
+  const std::atomic<bool>* cancel = nullptr;
+  /// Cases to leave out (already done, --resume): true for a 1-based id.
+  std::function<bool(int id)> skip;
+  /// Called once per finished case, never twice at once (on a worker thread,
+  /// or on rank 0's main thread for results from other MPI ranks).
+  std::function<void(const CaseResult&)> finished;
+};
+
+/// Runs the cases of `cases` that `hooks.skip` leaves, on `jobs` threads.
+/// Returns their results in case order (only the cases that ran).
+std::vector<CaseResult> run_case_source(const CaseSource& cases, const CaseRunner& runner, int jobs,
+                                        const ProgressTick& tick, const SweepHooks& hooks);
+
+/// study.csv's header line and one case's row (each with its newline);
+/// write_study_csv() is the header then the rows in case order.
+std::string study_csv_header(const Study& study);
+std::string study_csv_row(const Study& study, const Case& c, const CaseResult* result);
+
+/// The rows of an earlier, possibly interrupted, study.csv of the same study,
+/// read back for --resume: the results of the cases it holds, by id. A last
+/// row cut short (no newline) is dropped. Throws InputError naming the file
+/// and line when the header is not this study's, or a row's case values are
+/// not those of this study's case of that id.
+std::vector<CaseResult> read_study_csv_results(std::string_view text, const std::string& file_name,
+                                               const Study& study, const CaseSource& cases);
+
+/// study.csv, study.json (with its "status": complete / interrupted) and the
+/// plots, from every result known (those read back and those run), each file
+/// whole or absent (AtomicFile); study.json last.
+struct StudyOutputs {
+  std::vector<std::string> plots;  // written, without extension
+  int failed = 0;                  // cases not ok
+};
+StudyOutputs write_study_outputs(const Study& study, const std::string& base_deck,
+                                 const std::vector<MetricInfo>& infos, const CaseSource& cases,
+                                 std::vector<CaseResult> results, const std::string& dir, bool complete,
+                                 bool plots);
+
+// ---------------------------------------------------------------------------
 // MPI
 
 /// MPI_Init_thread / MPI_Finalize around a sweep. Construct one only when
@@ -232,12 +303,21 @@ class MpiSession {
   int rank() const { return rank_; }
   int size() const { return size_; }
   int local_size() const { return local_size_; }  // ranks on this node
+  void barrier() const;                             // MPI_Barrier (no-op without MPI)
 
   /// Case i (0-based) runs on rank i % size, on `jobs` threads there. Rank 0
   /// returns every result in case order; the other ranks return an empty vector.
   /// `tick` is called on rank 0 only, with the cases done on all ranks.
   std::vector<CaseResult> run_cases(const std::vector<Case>& cases, const CaseRunner& runner,
                                     int jobs, const ProgressTick& tick = {}) const;
+
+  /// run_case_source() over the ranks: index i on rank i % size. Each rank
+  /// sends its finished results to rank 0 as they come (about 5 times a
+  /// second), where hooks.finished sees them; rank 0 returns every result run,
+  /// in case order, the other ranks an empty vector. hooks.cancel stops each
+  /// rank taking new cases.
+  std::vector<CaseResult> run_case_source(const CaseSource& cases, const CaseRunner& runner, int jobs,
+                                          const ProgressTick& tick, const SweepHooks& hooks) const;
 
  private:
   int rank_ = 0, size_ = 1, local_size_ = 1;

@@ -22,6 +22,9 @@ void set_variable(Input& input, std::string_view name, double value);
 /// Reads a variable by name, as a double. Same errors as set_variable().
 double get_variable(const Input& input, std::string_view name);
 
+/// True when the variable is LOGICAL (SINEIN, DEBUG, ...). Same errors as set_variable().
+bool is_logical_variable(const Input& input, std::string_view name);
+
 /// The namelist reference (docs/namelist.md), generated from the variable
 /// table: one table per group with name, type, size per program, units,
 /// default, bounds and description.

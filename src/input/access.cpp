@@ -127,4 +127,8 @@ double get_variable(const Input& input, std::string_view name) {
   return detail::element_value(*el.var, input, el.index);
 }
 
+bool is_logical_variable(const Input& input, std::string_view name) {
+  return resolve(input, name).var->type == VarType::logical;
+}
+
 }  // namespace frate

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "frate/atomic_file.hpp"
 #include "frate/errors.hpp"
 #include "frate/input.hpp"
 #include "frate/namelist.hpp"
@@ -261,16 +262,8 @@ Program infer_program(std::string_view text, const std::string& file_name) {
 }
 
 Input read_input(const std::string& path, std::optional<Program> program) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw IoError(fmt::format("cannot read deck '{}': it is a directory", path));
-  }
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw IoError(fmt::format("cannot read deck '{}': {}", path, std::strerror(errno)));
-  std::ostringstream buf;
-  buf << f.rdbuf();
-  if (f.bad()) throw IoError(fmt::format("cannot read deck '{}': read error", path));
-  return parse_input(buf.str(), path, program);
+  // a regular file below 64 MB (atomic_file.hpp): no FIFO, no /dev/zero
+  return parse_input(read_input_file(path, "deck"), path, program);
 }
 
 }  // namespace frate

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "frate/errors.hpp"
+#include "frate/output.hpp"
 #include "frate/variables.hpp"
 #include "input/variables.hpp"
 
@@ -71,9 +72,17 @@ class Checker {
                        "the 1E8 frate accepts",
                        detail::value_text(var("DELTAT"), in_, 0), in_.contrl.stoptm / in_.contrl.deltat));
     }
+    // every real of the time stepping is finite (the table bounds below check the rest)
+    for (std::string_view name : {"DELTAT", "STOPTM", "STARTM", "STARDB", "STOPDB"}) {
+      if (!std::isfinite(value(name))) fail(name, 1, "is not a finite number");
+    }
     if (in_.contrl.debug && in_.contrl.deltat > 0.0 &&
         (std::min(in_.contrl.stopdb, in_.contrl.stoptm) - in_.contrl.stardb) / in_.contrl.deltat > 1e6) {
-      fail("STOPDB", 1,
+      // the variable at fault: STARDB when it alone (from 0) makes the window long
+      const bool stardb_at_fault =
+          in_.contrl.stardb < 0.0 || (std::min(in_.contrl.stopdb, in_.contrl.stoptm) - std::max(in_.contrl.stardb, 0.0)) /
+                                             in_.contrl.deltat <= 1e6;
+      fail(stardb_at_fault ? "STARDB" : "STOPDB", 1,
            "makes the DEBUG window longer than 1E6 steps: every step in it is listed "
            "(Section 3.3.6 recommends DEBUG be used sparingly)");
     }
@@ -81,6 +90,27 @@ class Checker {
       fail("STARTM", 1,
            fmt::format("must not be after STOPTM = {}: no plot data would be stored",
                        detail::value_text(var("STOPTM"), in_, 0)));
+    }
+    // a run of no whole step stores nothing and says nothing
+    const double window = in_.contrl.stoptm - in_.contrl.startm;
+    if (in_.contrl.deltat > 0.0 && in_.contrl.deltat >= window) {
+      fail("DELTAT", 1,
+           fmt::format("must be smaller than STOPTM - STARTM = {:g} s: the run would store no frame "
+                       "between STARTM and STOPTM",
+                       window));
+    }
+    // the print schedule (Table 3-2) stores a frame every NPRINT steps: one must fall in the window
+    if (in_.contrl.deltat > 0.0 && window > 0.0) {
+      const int nprint = print_interval_steps(in_);
+      const double h = nprint * in_.contrl.deltat;
+      const double eps = 1e-9 * std::max(1.0, std::fabs(in_.contrl.stoptm));
+      const double k = std::ceil((in_.contrl.startm - eps) / h);
+      if (k * h > in_.contrl.stoptm + eps) {
+        fail("IPRINT", 1,
+             fmt::format("gives a print interval NPRINT = {} steps = {:g} s (Table 3-2) longer than "
+                         "STARTM..STOPTM: no frame would be stored; lower IPRINT or widen the window",
+                         nprint, h));
+      }
     }
 
     // body modes
@@ -97,7 +127,8 @@ class Checker {
       for (std::size_t i = 0; i < n; ++i) {
         const double x = detail::element_value(v, in_, i);
         const bool low = v.bound.min_exclusive ? !(x > v.bound.min) : !(x >= v.bound.min);
-        if (low || x > v.bound.max || std::isnan(x)) {
+        if (!std::isfinite(x)) fail(v, i, "is not a finite number");
+        if (low || x > v.bound.max) {
           fail(v, i, "must be " + detail::bound_text(v.bound, v.type));
         }
       }

@@ -117,8 +117,10 @@ class Parser {
       const char c = peek();
       if ((c == '$' || c == '&') && is_letter(peek(1))) {
         advance();
-        const std::string name = upper(read_ident());
+        const std::string name = upper(checked_name(read_ident(), at, {}));
         if (name == "END") continue;  // a $END after the groups
+        if (deck.groups.size() >= k_max_groups)
+          fail(at, {}, {}, fmt::format("more than {} namelist groups (a deck has four)", k_max_groups));
         Group g;
         g.name = name;
         g.line = at.line;
@@ -180,6 +182,20 @@ class Parser {
         break;
       }
     }
+  }
+
+  // a name no longer than k_max_name_chars, else an error quoting it
+  std::string_view checked_name(std::string_view name, Cursor at, const std::string& group) const {
+    if (name.size() > k_max_name_chars)
+      fail(at, group, {}, fmt::format("a name longer than {} characters: '{}'", k_max_name_chars, quote40(name)));
+    return name;
+  }
+
+  // counts the constants of the whole deck
+  void count_value(Cursor at, const std::string& group, const std::string& var) {
+    if (++values_ > k_max_values)
+      fail(at, group, var, fmt::format("more than {} values in the deck (the largest array, COEF, has 184)",
+                                       k_max_values));
   }
 
   std::string_view read_ident() {
@@ -320,10 +336,10 @@ class Parser {
     Assignment a;
     a.line = cur_.line;
     a.column = cur_.column;
-    a.name = upper(read_ident());
+    a.name = upper(checked_name(read_ident(), {a.line, a.column}, g.name));
     if (!eof() && !is_delimiter(peek())) {
       fail({a.line, a.column}, g.name, {},
-           fmt::format("malformed variable name '{}{}'", a.name, excerpt(peek_word())));
+           fmt::format("malformed variable name '{}'", quote40(a.name + excerpt(peek_word()))));
     }
     skip_blank();
     if (peek() == '(') {
@@ -343,7 +359,10 @@ class Parser {
       const Cursor at = cur_;
       const char c = peek();
       if (c == ',') {
-        if (after_separator) a.values.push_back(null_value(at));
+        if (after_separator) {
+          count_value(at, g.name, var);
+          a.values.push_back(null_value(at));
+        }
         after_separator = true;
         advance();
         continue;
@@ -353,18 +372,27 @@ class Parser {
         // the next assignment, or a logical T/F written without dots
         const std::size_t save_pos = pos_;
         const Cursor save_cur = cur_;
-        const std::string_view id = read_ident();
+        const std::string_view id = checked_name(read_ident(), at, g.name);
         if (!eof() && !is_delimiter(peek())) {
           pos_ = save_pos;
           cur_ = save_cur;
           const std::string_view w = read_word();
           Value v;
           if (!classify_logical(w, v)) {
+            // `DÉLTAT=`: a malformed name of the next assignment, not a value of this one
+            std::size_t e = pos_;
+            while (e < text_.size() && is_space(text_[e])) ++e;
+            if (e < text_.size() && (text_[e] == '=' || text_[e] == '(')) {
+              fail(at, g.name, {},
+                   fmt::format("malformed variable name '{}' (a name is ASCII letters, digits and _)",
+                               quote40(w)));
+            }
             fail(at, g.name, var, fmt::format("malformed value '{}'", excerpt(w)));
           }
           v.line = at.line;
           v.column = at.column;
           v.text = std::string(w);
+          count_value(at, g.name, var);
           a.values.push_back(std::move(v));
           after_separator = false;
           continue;
@@ -385,6 +413,7 @@ class Parser {
           v.line = at.line;
           v.column = at.column;
           v.text = std::string(id);
+          count_value(at, g.name, var);
           a.values.push_back(std::move(v));
           after_separator = false;
           continue;
@@ -404,12 +433,17 @@ class Parser {
         v.line = at.line;
         v.column = at.column;
         v.text = read_character(g, var);
+        count_value(at, g.name, var);
         a.values.push_back(std::move(v));
         after_separator = false;
         continue;
       }
       const std::string_view w = read_word();
       if (w.empty()) fail(at, g.name, var, fmt::format("unexpected '{}' in the values", c));
+      if (w.size() > k_max_constant_chars)
+        fail(at, g.name, var,
+             fmt::format("a constant longer than {} characters: '{}'", k_max_constant_chars, quote40(w)));
+      count_value(at, g.name, var);
       a.values.push_back(parse_value(g, var, w, at));
       after_separator = false;
     }
@@ -476,6 +510,7 @@ class Parser {
   std::string_view text_;
   const std::string& file_;
   std::size_t pos_ = 0;
+  std::size_t values_ = 0;  // constants so far (k_max_values)
   Cursor cur_;
 };
 

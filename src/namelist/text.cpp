@@ -39,10 +39,26 @@ std::size_t utf8_length(std::string_view s, std::size_t i) {
 
 }  // namespace
 
+std::string quote40(std::string_view s) {
+  // whole UTF-8 characters only
+  std::size_t n = 0, chars = 0;
+  while (n < s.size() && chars < 40) {
+    const std::size_t k = utf8_length(s, n);
+    n += k == 0 ? 1 : k;
+    ++chars;
+  }
+  return n < s.size() ? std::string(s.substr(0, n)) + "..." : std::string(s);
+}
+
 void check_text(std::string_view text, const std::string& file_name) {
   int line = 1, column = 1;
-  std::size_t i = 0;
+  std::size_t i = 0, line_start = 0;
   while (i < text.size()) {
+    if (static_cast<std::size_t>(column) > k_max_line_chars) {
+      throw InputError({file_name, line, 0, {}, {}},
+                       fmt::format("line {} is longer than {} characters: '{}'", line, k_max_line_chars,
+                                   quote40(text.substr(line_start))));
+    }
     const auto b = static_cast<unsigned char>(text[i]);
     // control bytes other than the usual white space
     const bool control = (b < 0x20 && b != '\t' && b != '\n' && b != '\r' && b != '\f' && b != '\v') ||
@@ -60,6 +76,7 @@ void check_text(std::string_view text, const std::string& file_name) {
     if (b == '\n') {
       ++line;
       column = 1;
+      line_start = i + 1;
     } else {
       ++column;
     }

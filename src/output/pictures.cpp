@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <limits>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include "frate/errors.hpp"
@@ -113,12 +115,30 @@ void write_plot(const PlotSpec& spec, const std::string& path_base) {
     std::filesystem::create_directories(base.parent_path(), ec);
     if (ec) throw IoError(fmt::format("cannot create {}: {}", base.parent_path().string(), ec.message()));
   }
-  render(spec, "pngcairo", path_base + ".png");
-  render(spec, "svgcairo", path_base + ".svg");
+  // each picture to a temporary beside it, renamed once PLplot has closed it:
+  // a picture that exists is whole (PLplot reports no write errors, so an empty
+  // file is taken for one)
+  const std::string tmp = fmt::format(".tmp.{}", static_cast<long>(::getpid()));
+  auto drop = [&] {
+    std::error_code ec;
+    for (const char* ext : {".png", ".svg"}) std::filesystem::remove(path_base + ext + tmp, ec);
+  };
+  render(spec, "pngcairo", path_base + ".png" + tmp);
+  render(spec, "svgcairo", path_base + ".svg" + tmp);
   for (const char* ext : {".png", ".svg"}) {
     std::error_code ec;
-    if (std::filesystem::file_size(path_base + ext, ec) == 0 || ec)
-      throw IoError(fmt::format("PLplot did not write {}{}", path_base, ext));
+    if (std::filesystem::file_size(path_base + ext + tmp, ec) == 0 || ec) {
+      drop();
+      throw IoError(fmt::format("cannot write {}{}: PLplot wrote nothing (is the disk full?)", path_base, ext));
+    }
+  }
+  for (const char* ext : {".png", ".svg"}) {
+    std::error_code ec;
+    std::filesystem::rename(path_base + ext + tmp, path_base + ext, ec);
+    if (ec) {
+      drop();
+      throw IoError(fmt::format("cannot write {}{}: {}", path_base, ext, ec.message()));
+    }
   }
 #else
   (void)spec;

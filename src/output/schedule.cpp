@@ -19,7 +19,8 @@ double excitation_frequency(const Input& input) {
 int frequency_print_factor(const Input& input) {
   const double fq = excitation_frequency(input);
   if (!(fq > 0.0)) return 10;
-  return std::clamp(static_cast<int>(16.0 / fq), 1, 10);
+  // clamped as a double: 16 / FQ overflows an int for a tiny FQ
+  return static_cast<int>(std::clamp(16.0 / fq, 1.0, 10.0));
 }
 
 int print_interval_steps(const Input& input) {

@@ -88,7 +88,16 @@ Input case_input(const Input& base, const Study& study, const Case& c) {
     else if (v.name == k_track_rail_length) track->rail_length_ft = c.values[j];
     else set_variable(in, v.name, c.values[j]);
   }
-  if (track) apply_jointed_track(in, *track);
+  if (track) {
+    // the track's quantities come from the study file: say so
+    try {
+      apply_jointed_track(in, *track);
+    } catch (const InputError& e) {
+      SourceLocation at = e.where();
+      if (at.file.empty()) at.file = study.source;
+      throw InputError(at, e.problem());
+    }
+  }
   validate(in);
   return in;
 }
@@ -125,7 +134,16 @@ std::vector<MetricInfo> describe_metrics(const Study& study, Program program) {
 }
 
 CaseRunner make_case_runner(const Input& base, const Study& study) {
-  for (const StudySetting& s : study.settings) check_name(base, study, "set", s.name);
+  for (const StudySetting& s : study.settings) {
+    check_name(base, study, "set", s.name);
+    // true / false only for a LOGICAL, and a LOGICAL only from true / false
+    const bool logical = is_logical_variable(base, s.name);
+    if (s.boolean != logical)
+      throw InputError({study.source, s.line, s.column, "set", s.name},
+                       logical ? fmt::format("{} is LOGICAL: give true or false, not {}", s.name, s.value)
+                               : fmt::format("{} is a number: give a number, not {}", s.name,
+                                             s.value != 0.0 ? "true" : "false"));
+  }
   for (const StudyVariable& v : study.variables)
     if (!v.is_track()) check_name(base, study, "variables", v.name);
   (void)describe_metrics(study, base.program);  // every channel exists

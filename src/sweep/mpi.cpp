@@ -4,7 +4,9 @@
 // count of finished cases to rank 0 (for the progress line); when done they
 // send their results, which rank 0 puts back in case order.
 
+#include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <cstdlib>
 #include <thread>
 #include <string>
@@ -55,6 +57,8 @@ MpiSession::MpiSession() {
     MPI_Comm_free(&node);
   }
 }
+
+void MpiSession::barrier() const { check(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier"); }
 
 MpiSession::~MpiSession() {
   int finalized = 0;
@@ -152,6 +156,86 @@ std::vector<CaseResult> MpiSession::run_cases(const std::vector<Case>& cases, co
   return all;
 }
 
+std::vector<CaseResult> MpiSession::run_case_source(const CaseSource& cases, const CaseRunner& runner, int jobs,
+                                                    const ProgressTick& tick, const SweepHooks& hooks) const {
+  constexpr int k_tag_batch = 73;  // finished results, more to come
+  const int rank = rank_, size = size_;
+  SweepHooks mine = hooks;
+  mine.skip = [&hooks, rank, size](int id) {
+    return (id - 1) % size != rank || (hooks.skip && hooks.skip(id));
+  };
+
+  if (rank != 0) {
+    // results go to rank 0 as they finish, in batches sent from this (main) thread
+    std::mutex qm;
+    std::vector<CaseResult> queue;
+    mine.finished = [&](const CaseResult& r) {
+      std::lock_guard<std::mutex> lock(qm);
+      queue.push_back(r);
+    };
+    auto send = [&](int tag) {
+      std::vector<CaseResult> batch;
+      {
+        std::lock_guard<std::mutex> lock(qm);
+        batch.swap(queue);
+      }
+      if (batch.empty() && tag == k_tag_batch) return;
+      const std::string bytes = serialize_results(batch);
+      check(MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD), "MPI_Send");
+    };
+    (void)frate::run_case_source(cases, runner, jobs, [&](int) { send(k_tag_batch); }, mine);
+    send(k_tag_results);  // the last batch says this rank is done
+    return {};
+  }
+
+  // rank 0: its own share, and the others' results as they come
+  std::mutex fm;  // hooks.finished never twice at once
+  std::vector<CaseResult> all;
+  int own_done = 0;
+  mine.finished = [&](const CaseResult& r) {
+    std::lock_guard<std::mutex> lock(fm);
+    if (hooks.finished) hooks.finished(r);
+  };
+  int pending = size - 1;
+  std::vector<CaseResult> theirs;
+  auto drain = [&](bool wait) {
+    for (;;) {
+      MPI_Status st;
+      int flag = 0;
+      check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st), "MPI_Iprobe");
+      if (!flag) {
+        if (!wait || pending == 0) return;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        continue;
+      }
+      int count = 0;
+      MPI_Get_count(&st, MPI_BYTE, &count);
+      std::string bytes(static_cast<std::size_t>(count), '\0');
+      check(MPI_Recv(bytes.data(), count, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+            "MPI_Recv");
+      if (st.MPI_TAG == k_tag_progress) continue;  // not sent by this method
+      for (CaseResult& r : deserialize_results(bytes)) {
+        {
+          std::lock_guard<std::mutex> lock(fm);
+          if (hooks.finished) hooks.finished(r);
+        }
+        theirs.push_back(std::move(r));
+      }
+      if (st.MPI_TAG == k_tag_results) --pending;
+      if (tick) tick(own_done + static_cast<int>(theirs.size()));
+    }
+  };
+  all = frate::run_case_source(cases, runner, jobs, [&](int done) {
+    own_done = done;
+    drain(false);
+    if (tick) tick(own_done + static_cast<int>(theirs.size()));
+  }, mine);
+  drain(true);
+  for (CaseResult& r : theirs) all.push_back(std::move(r));
+  std::sort(all.begin(), all.end(), [](const CaseResult& a, const CaseResult& b) { return a.id < b.id; });
+  return all;
+}
+
 #else
 
 bool have_mpi() { return false; }
@@ -160,9 +244,16 @@ MpiSession::MpiSession() { throw Error("frate was built without MPI (libopenmpi-
 
 MpiSession::~MpiSession() = default;
 
+void MpiSession::barrier() const {}
+
 std::vector<CaseResult> MpiSession::run_cases(const std::vector<Case>& cases, const CaseRunner& runner,
                                               int jobs, const ProgressTick& tick) const {
   return frate::run_cases(cases, runner, jobs, tick);
+}
+
+std::vector<CaseResult> MpiSession::run_case_source(const CaseSource& cases, const CaseRunner& runner, int jobs,
+                                                    const ProgressTick& tick, const SweepHooks& hooks) const {
+  return frate::run_case_source(cases, runner, jobs, tick, hooks);
 }
 
 #endif

@@ -57,23 +57,32 @@ std::string variable_label(const std::string& name) {
 
 }  // namespace
 
+std::string study_csv_header(const Study& study) {
+  std::string h = "case";
+  for (const auto& v : study.variables) h += ',' + csv_field(v.name);
+  for (const auto& m : study.metrics) h += ',' + csv_field(m.name());
+  return h + ",status,message\n";
+}
+
+std::string study_csv_row(const Study& study, const Case& c, const CaseResult* r) {
+  std::string row = std::to_string(c.id);
+  for (double v : c.values) row += ',' + num(v);
+  for (std::size_t k = 0; k < study.metrics.size(); ++k) {
+    row += ',';
+    if (r && r->status == CaseStatus::ok && k < r->metrics.size()) row += num(r->metrics[k]);
+  }
+  row += ',';
+  row += r ? std::string(case_status_name(r->status)) : std::string("not_run");
+  row += ',';
+  if (r) row += csv_field(r->message);
+  return row + '\n';
+}
+
 void write_study_csv(const Study& study, const std::vector<Case>& cases,
                      const std::vector<CaseResult>& results, std::ostream& out) {
-  out << "case";
-  for (const auto& v : study.variables) out << ',' << csv_field(v.name);
-  for (const auto& m : study.metrics) out << ',' << csv_field(m.name());
-  out << ",status,message\n";
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const Case& c = cases[i];
-    out << c.id;
-    for (double v : c.values) out << ',' << num(v);
-    const CaseResult* r = i < results.size() ? &results[i] : nullptr;
-    for (std::size_t k = 0; k < study.metrics.size(); ++k) {
-      out << ',';
-      if (r && r->status == CaseStatus::ok && k < r->metrics.size()) out << num(r->metrics[k]);
-    }
-    out << ',' << (r ? case_status_name(r->status) : "not_run") << ',' << (r ? csv_field(r->message) : "") << '\n';
-  }
+  out << study_csv_header(study);
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    out << study_csv_row(study, cases[i], i < results.size() ? &results[i] : nullptr);
 }
 
 nlohmann::json study_json(const Study& study, const std::string& base_deck,
@@ -142,7 +151,7 @@ nlohmann::json study_json(const Study& study, const std::string& base_deck,
     cs.push_back({{"id", c.id}, {"values", vals}});
   }
   j["cases"] = cs;
-  json count = {{"ok", 0}, {"input_error", 0}, {"blow_up", 0}, {"error", 0}};
+  json count = {{"ok", 0}, {"input_error", 0}, {"blow_up", 0}, {"error", 0}, {"failed", 0}};
   json failed = json::array();
   for (const CaseResult& r : results) {
     count[std::string(case_status_name(r.status))] = count[std::string(case_status_name(r.status))].get<int>() + 1;
@@ -240,7 +249,7 @@ std::vector<CaseResult> deserialize_results(std::string_view bytes) {
     CaseResult r;
     r.id = get<std::int32_t>(bytes, at);
     const auto st = get<std::int32_t>(bytes, at);
-    if (st < 0 || st > static_cast<std::int32_t>(CaseStatus::error)) throw Error("corrupt sweep results");
+    if (st < 0 || st > static_cast<std::int32_t>(CaseStatus::failed)) throw Error("corrupt sweep results");
     r.status = static_cast<CaseStatus>(st);
     const auto len = get<std::uint64_t>(bytes, at);
     if (at + len > bytes.size()) throw Error("truncated sweep results");

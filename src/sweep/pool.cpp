@@ -2,12 +2,16 @@
 // result in its own slot, so the results are in case order whatever the
 // number of threads and whatever order the cases finish in.
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
+
+#include <fmt/format.h>
 
 #include "frate/errors.hpp"
 #include "frate/sweep.hpp"
@@ -20,6 +24,7 @@ std::string_view case_status_name(CaseStatus s) {
     case CaseStatus::input_error: return "input_error";
     case CaseStatus::blow_up: return "blow_up";
     case CaseStatus::error: return "error";
+    case CaseStatus::failed: return "failed";
   }
   return "error";
 }
@@ -41,6 +46,15 @@ CaseResult run_one_case(const Case& c, const CaseRunner& runner) {
   } catch (...) {
     r.status = CaseStatus::error;
     r.message = "unknown exception";
+  }
+  // a metric that is not finite is no result: the case failed, naming it
+  if (r.status == CaseStatus::ok) {
+    for (std::size_t k = 0; k < r.metrics.size(); ++k) {
+      if (std::isfinite(r.metrics[k])) continue;
+      r.status = CaseStatus::failed;
+      r.message = fmt::format("metric {} of {} is {}, not a finite number", k + 1, r.metrics.size(), r.metrics[k]);
+      break;
+    }
   }
   if (r.status != CaseStatus::ok) r.metrics.clear();
   return r;
@@ -87,6 +101,74 @@ std::vector<CaseResult> run_cases(const std::vector<Case>& cases, const CaseRunn
   }
   for (auto& t : threads) t.join();
   if (tick) tick(n);
+  return results;
+}
+
+std::vector<CaseResult> run_case_source(const CaseSource& cases, const CaseRunner& runner, int jobs,
+                                        const ProgressTick& tick, const SweepHooks& hooks) {
+  const std::size_t n = cases.size();
+  if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(std::min<std::size_t>(n, 1u << 20))));
+
+  std::mutex take;       // the next case (CaseSource is not thread safe)
+  std::size_t next = 0;
+  std::mutex give;       // results and hooks.finished
+  std::vector<CaseResult> results;
+  std::atomic<int> done{0};
+  std::atomic<int> running{jobs};
+  std::mutex m;
+  std::condition_variable cv;
+
+  auto stop = [&] { return hooks.cancel && hooks.cancel->load(std::memory_order_relaxed); };
+  auto work = [&] {
+    for (;;) {
+      Case c;
+      {
+        std::lock_guard<std::mutex> lock(take);
+        while (next < n && hooks.skip && hooks.skip(static_cast<int>(next) + 1)) ++next;
+        if (next >= n || stop()) break;
+        c = cases.at(next++);
+      }
+      CaseResult r = run_one_case(c, runner);
+      {
+        std::lock_guard<std::mutex> lock(give);
+        if (hooks.finished) hooks.finished(r);
+        results.push_back(std::move(r));
+      }
+      done.fetch_add(1);
+    }
+    running.fetch_sub(1);
+    std::lock_guard<std::mutex> lock(m);
+    cv.notify_all();
+  };
+
+  std::vector<std::thread> threads;
+  threads.reserve(static_cast<std::size_t>(jobs));
+  try {
+    for (int j = 0; j < jobs; ++j) threads.emplace_back(work);
+  } catch (...) {
+    // no thread could start: stop the others, then say so
+    {
+      std::lock_guard<std::mutex> lock(take);
+      next = n;
+    }
+    for (auto& t : threads) t.join();
+    throw;
+  }
+  {
+    std::unique_lock<std::mutex> lock(m);
+    while (running.load() > 0) {
+      cv.wait_for(lock, std::chrono::milliseconds(200));
+      if (tick) {
+        lock.unlock();
+        tick(done.load());
+        lock.lock();
+      }
+    }
+  }
+  for (auto& t : threads) t.join();
+  if (tick) tick(done.load());
+  std::sort(results.begin(), results.end(), [](const CaseResult& a, const CaseResult& b) { return a.id < b.id; });
   return results;
 }
 

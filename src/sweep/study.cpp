@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "frate/atomic_file.hpp"
 #include "frate/errors.hpp"
 #include "frate/sweep.hpp"
 
@@ -154,8 +155,8 @@ double SplitMix64::standard_normal() {
 // ---------------------------------------------------------------------------
 // designs
 
-std::vector<Case> expand_cases(const Study& study) {
-  std::vector<Case> cases;
+// the designs, case by case: nothing is stored per case
+CaseSource::CaseSource(const Study& study) : study_(&study) {
   const std::size_t nv = study.variables.size();
   switch (study.design) {
     case Design::grid: {
@@ -168,21 +169,7 @@ std::vector<Case> expand_cases(const Study& study) {
                            fmt::format("the grid has more than {} cases", k_max_cases));
         n *= v.values.size();
       }
-      if (nv == 0) n = 1;  // no variable: the base deck once
-      cases.reserve(n);
-      std::vector<std::size_t> idx(nv, 0);
-      for (std::size_t c = 0; c < n; ++c) {
-        Case k;
-        k.id = static_cast<int>(c) + 1;
-        k.values.resize(nv);
-        for (std::size_t j = 0; j < nv; ++j) k.values[j] = study.variables[j].values[idx[j]];
-        cases.push_back(std::move(k));
-        // the last variable fastest
-        for (std::size_t j = nv; j-- > 0;) {
-          if (++idx[j] < study.variables[j].values.size()) break;
-          idx[j] = 0;
-        }
-      }
+      n_ = nv == 0 ? 1 : n;  // no variable: the base deck once
       break;
     }
     case Design::zip: {
@@ -194,12 +181,7 @@ std::vector<Case> expand_cases(const Study& study) {
                            fmt::format("zip lists must have one length: {} has {} values, {} has {}",
                                        study.variables.front().name, n, v.name, v.values.size()));
       if (n == 0) throw InputError({study.source, 0, 0, "variables", ""}, "the zip lists are empty");
-      for (std::size_t c = 0; c < n; ++c) {
-        Case k;
-        k.id = static_cast<int>(c) + 1;
-        for (const auto& v : study.variables) k.values.push_back(v.values[c]);
-        cases.push_back(std::move(k));
-      }
+      n_ = n;
       break;
     }
     case Design::random: {
@@ -211,26 +193,63 @@ std::vector<Case> expand_cases(const Study& study) {
         if (!v.distribution)
           throw InputError({study.source, 0, 0, "variables", v.name},
                            "a random design needs { uniform = [low, high] } or { normal = [mean, sd] }");
-      // one stream per variable, so adding a variable leaves the others' draws alone
-      std::vector<SplitMix64> gens;
-      for (std::size_t j = 0; j < nv; ++j) {
-        SplitMix64 mix(study.seed ^ (0xD1B54A32D192ED03ULL * (j + 1)));
-        gens.emplace_back(mix.next());
+      n_ = static_cast<std::size_t>(study.samples);
+      reset_random();
+      break;
+    }
+  }
+}
+
+void CaseSource::reset_random() const {
+  // one stream per variable, so adding a variable leaves the others' draws alone
+  gens_.clear();
+  for (std::size_t j = 0; j < study_->variables.size(); ++j) {
+    SplitMix64 mix(study_->seed ^ (0xD1B54A32D192ED03ULL * (j + 1)));
+    gens_.emplace_back(mix.next());
+  }
+  next_random_ = 0;
+}
+
+Case CaseSource::at(std::size_t index) const {
+  const Study& study = *study_;
+  const std::size_t nv = study.variables.size();
+  Case k;
+  k.id = static_cast<int>(index) + 1;
+  k.values.resize(nv);
+  switch (study.design) {
+    case Design::grid: {
+      // mixed radix, the last variable fastest
+      std::size_t rest = index;
+      for (std::size_t j = nv; j-- > 0;) {
+        const std::size_t m = study.variables[j].values.size();
+        k.values[j] = study.variables[j].values[rest % m];
+        rest /= m;
       }
-      cases.resize(static_cast<std::size_t>(study.samples));
-      for (std::size_t c = 0; c < cases.size(); ++c) {
-        cases[c].id = static_cast<int>(c) + 1;
-        cases[c].values.resize(nv);
+      break;
+    }
+    case Design::zip:
+      for (std::size_t j = 0; j < nv; ++j) k.values[j] = study.variables[j].values[index];
+      break;
+    case Design::random: {
+      if (index < next_random_) reset_random();
+      for (; next_random_ <= index; ++next_random_) {
         for (std::size_t j = 0; j < nv; ++j) {
           const Distribution& d = *study.variables[j].distribution;
-          cases[c].values[j] = d.kind == Distribution::Kind::uniform
-                                   ? d.a + (d.b - d.a) * gens[j].uniform01()
-                                   : d.a + d.b * gens[j].standard_normal();
+          k.values[j] = d.kind == Distribution::Kind::uniform ? d.a + (d.b - d.a) * gens_[j].uniform01()
+                                                              : d.a + d.b * gens_[j].standard_normal();
         }
       }
       break;
     }
   }
+  return k;
+}
+
+std::vector<Case> expand_cases(const Study& study) {
+  const CaseSource source(study);
+  std::vector<Case> cases;
+  cases.reserve(source.size());
+  for (std::size_t i = 0; i < source.size(); ++i) cases.push_back(source.at(i));
   return cases;
 }
 
@@ -251,8 +270,13 @@ struct Reader {
   }
 
   double number(const toml::node& n, const std::string& group, const std::string& var) const {
-    if (auto v = n.value<double>()) return *v;  // integers convert
-    throw error(n.source(), group, var, "expected a number");
+    if (auto v = n.value<double>()) {  // integers convert
+      if (!std::isfinite(*v))
+        throw error(n.source(), group, var, fmt::format("expected a finite number, got {}", *v));
+      return *v;
+    }
+    throw error(n.source(), group, var, n.is_boolean() ? "expected a number, got a boolean (true / false)"
+                                                       : "expected a number");
   }
 
   std::string string(const toml::node& n, const std::string& group, const std::string& var) const {
@@ -388,8 +412,14 @@ Study parse_study(std::string_view text, const std::string& file_name) {
       for (const auto& [sk, sn] : in_file_order(*t)) {
         StudySetting s;
         s.name = canonical_name(sk->str());
-        if (auto b = sn->value_exact<bool>()) s.value = *b ? 1.0 : 0.0;
-        else s.value = rd.number(*sn, "set", s.name);
+        s.line = static_cast<int>(sk->source().begin.line);
+        s.column = static_cast<int>(sk->source().begin.column);
+        if (auto b = sn->value_exact<bool>()) {
+          s.value = *b ? 1.0 : 0.0;
+          s.boolean = true;
+        } else {
+          s.value = rd.number(*sn, "set", s.name);
+        }
         st.settings.push_back(std::move(s));
       }
     } else if (key == "track") {
@@ -501,11 +531,8 @@ Study parse_study(std::string_view, const std::string& file_name) {
 #endif
 
 Study read_study(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw IoError(fmt::format("cannot read {}", path));
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_study(ss.str(), path);
+  // a regular file below 64 MB (atomic_file.hpp)
+  return parse_study(read_input_file(path, "study"), path);
 }
 
 }  // namespace frate

@@ -56,6 +56,10 @@ RecsinInputs jointed_track_excitation(const JointedTrack& track, double truck_sp
 
   RecsinInputs r;
   r.fq_Hz = v_ft_per_s / (2.0 * track.rail_length_ft);
+  if (!std::isfinite(r.fq_Hz) || !std::isfinite(truck_deg))
+    throw track_error(std::isfinite(r.fq_Hz) ? "rail_length_ft" : "speed_mph",
+                      fmt::format("{} mph on {} ft rail gives FQ = {} Hz, not a finite frequency", track.speed_mph,
+                                  track.rail_length_ft, r.fq_Hz));
   r.phas_deg[0] = 0.0;
   r.phas_deg[2] = wrap_deg(stagger_deg);
   r.phas_deg[3] = wrap_deg(truck_deg);

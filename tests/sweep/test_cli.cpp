@@ -68,7 +68,7 @@ TEST(SweepCli, UnstableCaseIsReportedAndTheSweepFinishes) {
   const std::string csv = slurp(out / "study.csv");
   EXPECT_NE(csv.find("\n2,0.05,,,blow_up,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n4,0.0025,"), std::string::npos) << csv;
-  EXPECT_EQ(frate("sweep " + k_deck + " " + study + " --out " + out.string() + " --quiet --strict").status, 3);
+  EXPECT_EQ(frate("sweep " + k_deck + " " + study + " --out " + out.string() + " --quiet --strict --force").status, 3);
 }
 
 TEST(SweepCli, StudyErrorsAreInputErrors) {
