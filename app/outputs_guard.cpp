@@ -99,7 +99,7 @@ void prepare_output_dir(const fs::path& dir, const std::vector<std::string>& nam
 void flush_stdout() {
   errno = 0;
   std::cout.flush();
-  if (!std::cout || std::fflush(stdout) != 0) {
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
     const int err = errno;
     std::cout.clear();
     throw IoError(fmt::format("cannot write standard output: {}", err ? std::strerror(err) : "write error"));
