@@ -109,6 +109,29 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND EXISTS ${CMAKE_SOURCE_DIR}/fuzz/fuz
   target_compile_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   target_link_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_namelist PRIVATE fmt::fmt)
+
+  # the study reader and deck -> model -> short run (issue 15): the whole
+  # library compiled once, instrumented, into an object library both link
+  add_library(frate_fuzz_objs OBJECT ${FRATE_LIB_SOURCES})
+  target_include_directories(frate_fuzz_objs PUBLIC include PRIVATE src)
+  target_compile_options(frate_fuzz_objs PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined)
+  target_compile_definitions(frate_fuzz_objs PRIVATE FRATE_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(frate_fuzz_objs PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+  if(TOMLPP_FOUND)
+    target_link_libraries(frate_fuzz_objs PUBLIC PkgConfig::TOMLPP)
+    target_compile_definitions(frate_fuzz_objs PUBLIC FRATE_HAVE_TOML=1)
+  endif()
+  foreach(t fuzz_study fuzz_run)
+    add_executable(${t} fuzz/${t}.cpp)
+    target_include_directories(${t} PRIVATE include src)
+    target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${t} PRIVATE frate_fuzz_objs)
+    if(TOMLPP_FOUND)
+      target_link_libraries(${t} PRIVATE PkgConfig::TOMLPP)
+    endif()
+  endforeach()
 endif()
 
 # ---- sweeps over MPI ranks (issue 7; optional, on when MPI is found) ---------

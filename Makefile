@@ -3,10 +3,10 @@ BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 DEBIAN_PACKAGES = cmake g++ make pkg-config python3 libeigen3-dev libfmt-dev libcli11-dev \
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libplplot-dev \
-  plplot-driver-cairo libtomlplusplus-dev libopenmpi-dev openmpi-bin
+  plplot-driver-cairo libtomlplusplus-dev libopenmpi-dev openmpi-bin clang libclang-rt-14-dev
 DEMO_OUT ?= demo-out
 
-.PHONY: all build build-all deps test demo bench fuzz clean
+.PHONY: all build build-all deps test test-fast check-sanitize fuzz-build fuzz-smoke demo bench fuzz clean
 
 all: build
 
@@ -23,8 +23,10 @@ deps:
 
 CCACHE := $(shell command -v ccache 2>/dev/null)
 
+# a configure that fails leaves no CMakeCache.txt behind, so the next make retries it
 $(BUILD)/CMakeCache.txt:
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE)) \
+	  || { rm -f $(BUILD)/CMakeCache.txt; exit 1; }
 
 # build/frate alone
 build: $(BUILD)/CMakeCache.txt
@@ -34,8 +36,54 @@ build: $(BUILD)/CMakeCache.txt
 build-all: $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build-all
+# the suite, then once more under AddressSanitizer and UBSan (clang), then a
+# few seconds of each fuzz target; `make test-fast` is the suite alone
+SANITIZE ?= 1
+test: deps test-fast
+ifeq ($(SANITIZE),1)
+	$(MAKE) check-sanitize
+	$(MAKE) fuzz-smoke
+endif
+
+test-fast: build-all
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# a lean second build: clang, -O1, no benchmarks, no MPI (docs/reliability.md)
+ASAN_BUILD ?= build-asan
+SAN_FLAGS = -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow \
+  -fno-omit-frame-pointer
+# slow end-to-end tests already run in the normal suite
+SAN_SKIP = CompatModes.*:ReliabilityCli.AKilledSweep*:SweepCli.RockAndRoll*
+check-sanitize:
+	@test -f $(ASAN_BUILD)/CMakeCache.txt || cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug \
+	  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="-O1 $(SAN_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(SAN_FLAGS)" -DFRATE_BUILD_BENCH=OFF -DFRATE_WITH_MPI=OFF \
+	  $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE)) || { rm -f $(ASAN_BUILD)/CMakeCache.txt; exit 1; }
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target frate frate_tests
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  $(ASAN_BUILD)/frate_tests --gtest_brief=1 --gtest_filter='-$(SAN_SKIP)'
+
+FUZZ_BUILD ?= build-fuzz
+FUZZ_TARGETS = fuzz_namelist fuzz_study fuzz_run
+$(FUZZ_BUILD)/CMakeCache.txt:
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DFRATE_BUILD_TESTS=OFF -DFRATE_BUILD_BENCH=OFF \
+	  -DFRATE_WITH_MPI=OFF $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE)) \
+	  || { rm -f $(FUZZ_BUILD)/CMakeCache.txt; exit 1; }
+
+fuzz-build: $(FUZZ_BUILD)/CMakeCache.txt
+	cmake --build $(FUZZ_BUILD) --target $(FUZZ_TARGETS) -j $(JOBS)
+	mkdir -p $(FUZZ_BUILD)/corpus_namelist $(FUZZ_BUILD)/corpus_study $(FUZZ_BUILD)/corpus_run
+	cp examples/*.nml tests/decks/*.nml $(FUZZ_BUILD)/corpus_namelist/
+	cp examples/*.nml $(FUZZ_BUILD)/corpus_run/
+	cp examples/*.toml tests/sweep/*.toml fuzz/corpus_study/*.toml $(FUZZ_BUILD)/corpus_study/
+
+# CI: a few seconds of each target
+FUZZ_SMOKE_S ?= 5
+fuzz-smoke: fuzz-build
+	./$(FUZZ_BUILD)/fuzz_namelist -max_total_time=$(FUZZ_SMOKE_S) -rss_limit_mb=2048 $(FUZZ_BUILD)/corpus_namelist
+	./$(FUZZ_BUILD)/fuzz_study -max_total_time=$(FUZZ_SMOKE_S) -rss_limit_mb=2048 $(FUZZ_BUILD)/corpus_study
+	./$(FUZZ_BUILD)/fuzz_run -max_total_time=$(FUZZ_SMOKE_S) -rss_limit_mb=2048 $(FUZZ_BUILD)/corpus_run
 
 demo: deps build
 	$(BUILD)/frate run examples/fradx1.nml --out $(DEMO_OUT) --quiet
@@ -47,11 +95,13 @@ demo: deps build
 bench: build-all
 	$(BUILD)/frate_bench
 
-fuzz:
-	cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DFRATE_BUILD_TESTS=OFF -DFRATE_BUILD_BENCH=OFF
-	cmake --build build-fuzz --target fuzz_namelist -j $(JOBS)
-	mkdir -p build-fuzz/corpus && cp examples/*.nml tests/decks/*.nml build-fuzz/corpus/
-	./build-fuzz/fuzz_namelist -max_total_time=60 build-fuzz/corpus
+# a long campaign: FUZZ_S seconds per target (docs/reliability.md)
+FUZZ_S ?= 3600
+fuzz: fuzz-build
+	for t in namelist study run; do \
+	  ./$(FUZZ_BUILD)/fuzz_$$t -max_total_time=$(FUZZ_S) -rss_limit_mb=2048 -print_final_stats=1 \
+	    $(FUZZ_BUILD)/corpus_$$t || exit 1; \
+	done
 
 clean:
-	rm -rf $(BUILD) build-fuzz $(DEMO_OUT)
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(DEMO_OUT)
