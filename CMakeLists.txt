@@ -103,7 +103,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND EXISTS ${CMAKE_SOURCE_DIR}/fuzz/fuz
   # the reader's sources are compiled into the target itself, so that libFuzzer
   # sees their coverage and ASan checks them, while frate_lib stays uninstrumented
   file(GLOB FRATE_READER_SOURCES CONFIGURE_DEPENDS
-    src/namelist/*.cpp src/input/*.cpp src/output/input_listing.cpp src/core/errors.cpp)
+    src/namelist/*.cpp src/input/*.cpp src/output/input_listing.cpp src/output/schedule.cpp src/core/*.cpp)
   add_executable(fuzz_namelist fuzz/fuzz_namelist.cpp ${FRATE_READER_SOURCES})
   target_include_directories(fuzz_namelist PRIVATE include src)
   target_compile_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
