@@ -1,6 +1,7 @@
 // The frate command. Only this layer turns frate::Error into messages and exit
 // codes: 0 success, 2 input error, 3 numerical failure, 1 anything else.
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,15 +20,18 @@
 #include "frate/output.hpp"
 #include "frate/pictures.hpp"
 #include "frate/run.hpp"
+#include "frate/atomic_file.hpp"
 #include "frate/run_options.hpp"
 #include "frate/track_geometry.hpp"
+#include "exit_codes.hpp"
+#include "outputs_guard.hpp"
 #include "sweep_command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-enum Exit { ok = 0, other = 1, input_error = 2, numerical = 3 };
+using namespace frate::cli;  // Exit
 
 struct Common {
   std::string deck;
@@ -66,11 +70,8 @@ void add_common(CLI::App* cmd, Common& c) {
       ->check(CLI::IsMember({"1981"}));
 }
 
-std::ofstream open_out(const fs::path& p) {
-  std::ofstream f(p);
-  if (!f) throw frate::IoError(fmt::format("cannot write {}", p.string()));
-  return f;
-}
+// the files `frate run --out` writes, summary.json last
+const std::vector<std::string> k_run_outputs = {"listing.txt", "timehistory.csv", "summary.json", "plots"};
 
 // frate run --track FILE --speed-mph V: the deck's EXCIT track variables (docs/track.md)
 struct TrackOptions {
@@ -105,61 +106,81 @@ int cmd_check(const Common& c) {
   const frate::Fidelity fid = parse_fidelity(c.compat);
   const frate::Input input = frate::read_input(c.deck, parse_program(c.program));
   std::cout << listing_head(input, fid);
+  frate::cli::flush_stdout();
   return ok;
 }
 
-int cmd_run(const Common& c, const std::string& out_dir, bool quiet, const TrackOptions& track) {
+// summary.json's "status": complete, interrupted or failed (written last, so a
+// summary.json that says complete vouches for the files beside it)
+void write_summary(const fs::path& dir, nlohmann::json j, const char* status) {
+  j["status"] = status;
+  frate::write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
+}
+
+int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force, const TrackOptions& track) {
   const frate::Fidelity fid = parse_fidelity(c.compat);
   frate::Input input = frate::read_input(c.deck, parse_program(c.program));
   apply_track_options(input, track);
   const frate::CompatProfile profile = frate::compat_profile(fid, input.program);
   const std::string head = listing_head(input, fid);
+  const fs::path out(out_dir);
 
-  // the listing file gets the input echo before the run starts, so that a run
-  // that fails keeps what was already written
-  std::ofstream listing_file;
   if (!out_dir.empty()) {
-    std::error_code ec;
-    fs::create_directories(out_dir, ec);
-    if (ec) throw frate::IoError(fmt::format("cannot create {}: {}", out_dir, ec.message()));
-    listing_file = open_out(fs::path(out_dir) / "listing.txt");
-    listing_file << head << std::flush;
+    std::vector<std::string> inputs{c.deck};
+    if (!input.excit.track.empty()) inputs.push_back(frate::resolve_track_path(input));
+    frate::cli::prepare_output_dir(out, k_run_outputs, inputs, force);
   } else if (!quiet) {
-    std::cout << head << std::flush;
+    std::cout << head;
+    frate::cli::flush_stdout();
   }
 
-  const frate::Model model = frate::build_model(input, profile);
-  frate::RunOptions options = frate::run_options(input);
-  if (track.every_step) {
-    options.print_every_steps = 1;
-    // a run is held in memory: the same bound on stored frames as run_options()'s
-    const frate::StoredFrames n = frate::stored_frames(model.n_steps, model.deltat, options);
-    if (n.history + n.debug > frate::max_stored_frames)
-      throw frate::InputError({input.source, 0, 0, "CONTRL", "STOPTM"},
-                              fmt::format("--every-step would store {} frames, more than {}: shorten "
-                                          "STOPTM - STARTM or drop --every-step",
-                                          n.history + n.debug, frate::max_stored_frames));
+  // a run that cannot start (statics) still leaves its listing and a failed summary
+  frate::cli::install_interrupt_handlers();
+  frate::Results results;
+  std::optional<frate::Model> model;
+  try {
+    model.emplace(frate::build_model(input, profile));
+    frate::RunOptions options = frate::run_options(input);
+    if (track.every_step) {
+      options.print_every_steps = 1;
+      // a run is held in memory: the same bound on stored frames as run_options()'s
+      const frate::StoredFrames n = frate::stored_frames(model->n_steps, model->deltat, options);
+      if (n.history + n.debug > frate::max_stored_frames)
+        throw frate::InputError({input.source, 0, 0, "CONTRL", "STOPTM"},
+                                fmt::format("--every-step would store {} frames, more than {}: shorten "
+                                            "STOPTM - STARTM or drop --every-step",
+                                            n.history + n.debug, frate::max_stored_frames));
+    }
+    options.cancel = frate::cli::interrupt_flag();
+    results = frate::run(*model, options);
+  } catch (const frate::NumericalError& e) {
+    if (!out_dir.empty()) {
+      frate::write_file_atomically(out / "listing.txt", head);
+      write_summary(out, nlohmann::json{{"program", std::string(frate::program_name(input.program))},
+                                        {"failure", {{"t", e.time()}, {"dof", e.dof()}, {"message", e.what()}}}},
+                    "failed");
+    }
+    throw;
   }
-  const frate::Results results = frate::run(model, options);
 
   const auto channels = frate::selected_channels(input);
-  const frate::TimeHistory th = frate::tabulate(model, results, channels);
-  std::string body = frate::run_listing(model, results);
+  const frate::TimeHistory th = frate::tabulate(*model, results, channels);
+  std::string body = frate::run_listing(*model, results);
   if (!results.failure) body += frate::printer_plots(input, th);
+  const char* status = results.failure ? "failed" : results.interrupted ? "interrupted" : "complete";
 
   if (!out_dir.empty()) {
-    listing_file << body << std::flush;
+    // each file whole or absent; summary.json last
     {
-      auto csv = open_out(fs::path(out_dir) / "timehistory.csv");
-      frate::write_csv(th, csv);
+      frate::AtomicFile csv(out / "timehistory.csv");
+      frate::write_csv(th, csv.stream());
+      csv.commit();
     }
-    {
-      auto js = open_out(fs::path(out_dir) / "summary.json");
-      js << frate::summary_json(input, profile, results, th).dump(2) << '\n';
-    }
+    frate::write_file_atomically(out / "listing.txt", head + body);
     std::vector<std::string> pics;
     if (frate::have_pictures() && !th.t.empty())
-      pics = frate::write_group_pictures(input, th, (fs::path(out_dir) / "plots").string());
+      pics = frate::write_group_pictures(input, th, (out / "plots").string());
+    write_summary(out, frate::summary_json(input, profile, results, th), status);
     if (!quiet) {
       std::cout << fmt::format("wrote {}/listing.txt, timehistory.csv ({} rows, {} channels), summary.json",
                                out_dir, th.t.size(), th.series.size());
@@ -169,10 +190,18 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, const Track
   } else if (!quiet) {
     std::cout << body;
   }
+  frate::cli::flush_stdout();
 
   if (results.failure) {
     std::cerr << fmt::format("frate: {} (the outputs hold the run up to then)\n", results.failure->message);
     return numerical;
+  }
+  if (results.interrupted) {
+    std::cerr << fmt::format("frate: interrupted by {} at t = {:.4f} s; the outputs hold the run up to then{}\n",
+                             frate::cli::interrupt_signal() == SIGTERM ? "SIGTERM" : "SIGINT",
+                             th.t.empty() ? 0.0 : th.t.back(),
+                             out_dir.empty() ? "" : " (summary.json says \"interrupted\")");
+    return frate::cli::interrupted_exit_code();
   }
   return ok;
 }
@@ -180,12 +209,15 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, const Track
 }  // namespace
 
 int main(int argc, char** argv) {
+  // a file over the size limit (ulimit -f) is a write error to report, not a kill
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"frate: freight car response analysis (FRATX1 boxcar, FRATF1 trailer on flatcar)"};
   app.set_version_flag("--version", std::string("frate ") + FRATE_VERSION);
   app.require_subcommand(1);
   app.footer(
       "Exit status: 0 success, 2 input error (file, line, group and variable named), "
-      "3 numerical failure (time and DOF named; outputs so far kept), 1 anything else.");
+      "3 numerical failure (time and DOF named; outputs so far kept), 130 / 143 interrupted by SIGINT / SIGTERM "
+      "(outputs so far kept, summary.json says \"interrupted\"), 1 anything else (a write error names the file).");
 
   Common check_opts;
   auto* check = app.add_subcommand("check", "validate a deck and print its input listing");
@@ -205,6 +237,9 @@ int main(int argc, char** argv) {
   run->add_option("--speed-mph", track_opts.speed_mph, "train speed on the track, mph (EXCIT TSPEED)");
   run->add_flag("--every-step", track_opts.every_step,
                 "store and write every integration step (timehistory.csv at the integration rate), not IPRINT's");
+  bool force = false;
+  run->add_flag("--force", force,
+                "replace another run's outputs in the --out folder (default: refuse); an input is never replaced");
 
   int sweep_exit = ok;
   add_sweep_command(app, sweep_exit);
@@ -216,26 +251,9 @@ int main(int argc, char** argv) {
     return rc == 0 ? ok : input_error;
   }
 
-  try {
+  return frate::cli::guarded(true, [&] {
     if (*check) return cmd_check(check_opts);
-    if (*run) return cmd_run(run_opts, out_dir, quiet, track_opts);
+    if (*run) return cmd_run(run_opts, out_dir, quiet, force, track_opts);
     return sweep_exit;
-  } catch (const frate::InputError& e) {
-    std::cerr << "frate: " << e.what() << '\n';
-    return input_error;
-  } catch (const frate::ModelError& e) {
-    // a deck that reads but cannot make a model is an input error too
-    std::cerr << "frate: cannot build the model: " << e.what() << '\n';
-    return input_error;
-  } catch (const frate::NumericalError& e) {
-    std::cerr << "frate: " << e.what() << '\n';
-    return numerical;
-  } catch (const frate::Error& e) {
-    std::cerr << "frate: " << e.what() << '\n';
-    return other;
-  } catch (const std::exception& e) {
-    std::cerr << "frate: internal error: " << e.what() << '\n';
-    return other;
-  }
-  return other;
+  });
 }

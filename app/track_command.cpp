@@ -2,6 +2,8 @@
 
 #include "track_command.hpp"
 
+#include "exit_codes.hpp"
+
 #include <iostream>
 #include <memory>
 #include <string>
@@ -15,7 +17,7 @@
 
 namespace {
 
-enum Exit { ok = 0, other = 1, input_error = 2 };
+using namespace frate::cli;  // Exit
 
 struct RandomArgs {
   frate::RandomTrackSpec spec;
@@ -24,7 +26,7 @@ struct RandomArgs {
 };
 
 int cmd_random(const RandomArgs& a) {
-  try {
+  return frate::cli::guarded(true, [&] {
     frate::RandomTrackSpec sp = a.spec;
     if (!a.joints.empty()) {
       sp.joints = true;
@@ -39,14 +41,8 @@ int cmd_random(const RandomArgs& a) {
                   : std::string());
     frate::write_track_csv(g, a.out, comment);
     std::cout << fmt::format("wrote {}: {} samples, {:.1f} ft\n", a.out, g.s_in.size(), g.length_in() / 12.0);
-    return ok;
-  } catch (const frate::InputError& e) {
-    std::cerr << "frate: " << e.what() << '\n';
-    return input_error;
-  } catch (const std::exception& e) {
-    std::cerr << "frate: " << e.what() << '\n';
-    return other;
-  }
+    return static_cast<int>(ok);
+  });
 }
 
 }  // namespace
