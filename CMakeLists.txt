@@ -33,7 +33,8 @@ endif()
 # the library: one folder per pipeline stage
 file(GLOB_RECURSE FRATE_LIB_SOURCES CONFIGURE_DEPENDS
   src/namelist/*.cpp src/input/*.cpp src/model/*.cpp src/elements/*.cpp
-  src/engine/*.cpp src/output/*.cpp src/sweep/*.cpp src/core/*.cpp)
+  src/engine/*.cpp src/output/*.cpp src/sweep/*.cpp src/core/*.cpp
+  src/linear/*.cpp)
 add_library(frate_lib STATIC ${FRATE_LIB_SOURCES})
 set_target_properties(frate_lib PROPERTIES OUTPUT_NAME frate)
 target_include_directories(frate_lib PUBLIC include PRIVATE src)

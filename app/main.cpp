@@ -19,6 +19,7 @@
 #include "frate/output.hpp"
 #include "frate/pictures.hpp"
 #include "frate/run.hpp"
+#include "linear_commands.hpp"
 #include "sweep_command.hpp"
 
 namespace fs = std::filesystem;
@@ -161,6 +162,7 @@ int main(int argc, char** argv) {
 
   int sweep_exit = ok;
   add_sweep_command(app, sweep_exit);
+  add_linear_commands(app, sweep_exit);
 
   try {
     app.parse(argc, argv);

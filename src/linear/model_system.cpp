@@ -1,0 +1,362 @@
+// The one adapter between issue 14's generic numerics (linear.hpp, dense_integrator.hpp)
+// and today's core API: build_model / static_equilibrium / derivatives with a Workspace.
+// When the core takes its rail input from a RailInput object (rail_input.hpp), the two
+// workarounds marked HOOK below become a RailInput that returns the sample we set.
+// docs/linear.md.
+
+#include "frate/linear_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "frate/channels.hpp"
+#include "frate/errors.hpp"
+#include "frate/output.hpp"
+#include "model/model_core.hpp"
+
+namespace frate {
+
+namespace {
+
+// springs that separate (Section 4.1; FRATF1 Table 5-4): 1, 3, 4, 7, 9, 10, 15, 17, 23, 25
+constexpr int separating_springs[] = {0, 2, 3, 6, 8, 9, 14, 16, 22, 24};
+const char* const truck_name[2] = {"B", "A"};
+
+/// Makes derivatives() a pure function of (t, y) for the given rail sample.
+/// HOOK 1 (rail input): Workspace caches the rail inputs of the last t; setting cached_t = t
+/// with ws.zi / ws.zid / ws.hunt filled makes detail::rail_inputs() keep them. The new core
+/// replaces this with a RailInput that returns the sample.
+/// HOOK 2 (modal lag): compat 1981's FRATX1 kinematics read the modal state of the previous
+/// evaluation (Workspace::eta_lag); setting the lag to the current state removes it.
+void prepare(const Model& m, const double* y, Workspace& ws) {
+  if (m.core->modal_lag && m.program == Program::FRATX1) {
+    ws.eta_lag[0] = y[2 * m.dof.eta + 1];
+    ws.etad_lag[0] = y[2 * m.dof.eta];
+  }
+}
+
+bool same_slip(const std::array<SlipMemory, 2>& a, const std::array<SlipMemory, 2>& b) {
+  for (int i = 0; i < 2; ++i)
+    if (a[i].disr4 != b[i].disr4 || a[i].disr6 != b[i].disr6 || a[i].side6 != b[i].side6) return false;
+  return true;
+}
+
+/// The model on the branches asked for. Slipping: KS4 and KS6 zero (the slider force is
+/// saturated, so a small motion changes it by nothing); the local dampers CS remain.
+/// Side-bearing contact: the roll gap closed (GAP = 0), so that d6 = 0 is on the contact
+/// branch F = K(6)·d + C(6)·ḋ + snubbers (elements::TruckRoll).
+Model branch_model(const Model& m, const LinearizeOptions& opt) {
+  if (!opt.slipping && !opt.side_bearing_contact) return m;
+  Model s = m;
+  auto core = std::make_shared<ModelCore>(*m.core);
+  for (auto& t : core->truck) {
+    if (opt.slipping) {
+      t.vertical.snubber.ks = 0.0;
+      t.roll.snubber.ks = 0.0;
+    }
+    if (opt.side_bearing_contact) t.roll.gap = 0.0;
+  }
+  s.core = core;
+  return s;
+}
+
+/// Flange deflection d2 of truck b (elements/truck.hpp): XI - (X + (HAXL/2)φ).
+double flange_deflection(const Model& m, int b, const double* y, const std::array<double, 6>& zi) {
+  const auto& p = m.core->truck[b];
+  const int x = b == 0 ? m.dof.x_b : m.dof.x_a, ph = b == 0 ? m.dof.phi_b : m.dof.phi_a;
+  const double inv_span = p.half_wheel_span > 0.0 ? 0.5 / p.half_wheel_span : 0.0;
+  const double beta = (zi[3 * b + 2] - zi[3 * b]) * inv_span;
+  return zi[3 * b + 1] - p.haxl_half * beta - (y[2 * x + 1] + p.haxl_half * y[2 * ph + 1]);
+}
+
+/// FRATX1 roll deflection d6 of truck b: φ_b - (φ3 + COEF(1|2)·η), the modal state current.
+double roll_deflection_fratx1(const Model& m, int b, const double* y) {
+  const ModelCore& c = *m.core;
+  const int ph = b == 0 ? m.dof.phi_b : m.dof.phi_a;
+  const double eta = c.has_mode ? y[2 * m.dof.eta + 1] : 0.0;
+  return y[2 * ph + 1] - (y[2 * m.dof.phi_c + 1] + c.c_phi[b] * eta);
+}
+
+std::vector<BranchState> equilibrium_branches(const Model& m, const State& eq, const Eigen::VectorXd& f0,
+                                              bool slipping) {
+  const ModelCore& c = *m.core;
+  std::vector<BranchState> out;
+  for (int k : separating_springs) {
+    if (k >= m.n_springs) break;
+    out.push_back({m.force_names[k] + " (separating)",
+                   f0[k] > 0.0 ? fmt::format("in contact, {:.0f} lb", f0[k]) : "separated: no stiffness"});
+  }
+  const std::array<double, 6> zi{};
+  for (int b = 0; b < 2; ++b) {
+    const auto& p = c.truck[b];
+    const double d2 = flange_deflection(m, b, eq.y.data(), zi);
+    out.push_back({fmt::format("F{} lateral {}", 6 * b + 2, truck_name[b]),
+                   std::abs(d2) <= p.lateral.gage ? fmt::format("inside the flange gage ({:.3g} in of {:.3g}): K({})",
+                                                                d2, p.lateral.gage, 6 * b + 2)
+                                                  : "flange contact: K + KFC"});
+    // at rest F6 = KCP·d6 inside the gap
+    const double f6 = f0[6 * b + 5];
+    const bool in_gap = p.roll.kcp > 0.0 ? std::abs(f6) <= p.roll.kcp * p.roll.gap : true;
+    out.push_back({fmt::format("F{} roll {}", 6 * b + 6, truck_name[b]),
+                   p.roll.gap == 0.0 && p.roll.k > 0.0
+                       ? "side-bearing contact taken (gap closed): K(6), C(6) and the roll snubber"
+                   : in_gap ? "inside the side-bearing gap: centre plate rocking, KCP, CCP"
+                            : "side-bearing contact: K, C and the roll snubber"});
+    out.push_back({fmt::format("F{} vertical {} friction snubber", 6 * b + 4, truck_name[b]),
+                   p.vertical.snubber.ks == 0.0 ? "no local-structure spring"
+                   : slipping ? "slider slipping: KS4 contributes no stiffness, CS4 remains"
+                              : fmt::format("slider stuck: KS4 = {:.4g} lb/in in parallel with K(4)",
+                                            p.vertical.snubber.ks)});
+    if (p.vertical.hydraulic.c > 0.0 || p.roll.hydraulic.c > 0.0)
+      out.push_back({fmt::format("hydraulic snubbers {}", truck_name[b]),
+                     "one-sided dampers at zero rate: the mean of the two slopes (C/2)"});
+  }
+  return out;
+}
+
+/// Evaluations of the force table at (t, y) for the event functions, cached so that all
+/// events of one accepted step share one derivative evaluation.
+struct EventCache {
+  const Model* m = nullptr;
+  const std::array<SlipMemory, 2>* slip = nullptr;
+  Workspace ws;
+  std::vector<double> y, dydt;
+  double t = -1e300;
+  bool valid = false;
+  explicit EventCache(const Model& model) : ws(model), y(model.n_state()), dydt(model.n_state()) {}
+  const Workspace& at(double tt, const double* yy) {
+    const std::size_t n = y.size();
+    if (!valid || tt != t || std::memcmp(yy, y.data(), n * sizeof(double)) != 0) {
+      std::copy(yy, yy + n, y.begin());
+      t = tt;
+      prepare(*m, y.data(), ws);
+      derivatives(*m, *slip, t, y.data(), dydt.data(), ws);
+      valid = true;
+    }
+    return ws;
+  }
+};
+
+}  // namespace
+
+LinearModel linearize(const Model& m0, const LinearizeOptions& opt) {
+  LinearModel lm;
+  lm.slipping = opt.slipping;
+  lm.equilibrium = static_equilibrium(m0);
+  lm.side_bearing_contact = opt.side_bearing_contact;
+  const Model m = branch_model(m0, opt);
+  const int n = m.n_state(), nf = m.n_force;
+  lm.layout = linear::DofLayout::interleaved(m.dof_names, m.mass);
+  lm.force_names = m.force_names;
+
+  // x = [y (n), ZI(1..6), dZI/dt(1..6)] -> [dy/dt (n), F (n_force)]
+  Workspace ws(m);
+  ws.statics = false;  // excitation comes from the sample below, the sliders keep their memory
+  const std::array<SlipMemory, 2> slip = lm.equilibrium.slip;
+  auto eval = [&](const double* x, double* out) {
+    std::copy(x + n, x + n + 6, ws.zi.begin());
+    std::copy(x + n + 6, x + n + 12, ws.zid.begin());
+    ws.hunt.fill(0.0);
+    ws.cached_t = 0.0;  // HOOK 1
+    prepare(m, x, ws);  // HOOK 2
+    derivatives(m, slip, 0.0, x, out, ws);
+    std::copy(ws.force.begin(), ws.force.end(), out + n);
+  };
+  std::vector<double> x0(n + 12, 0.0), scale(n + 12, 1.0);
+  for (int k = 0; k < m.n_dof; ++k) {
+    x0[2 * k + 1] = lm.equilibrium.y[2 * k + 1];  // velocities zero
+    const double s = m.rotational[k] && k != m.dof.eta && m.dof_names[k].rfind("ETA", 0) != 0 ? 0.01 : 1.0;
+    scale[2 * k] = scale[2 * k + 1] = s;  // 1 in, 0.01 rad (modal amplitudes: 1)
+  }
+  linear::JacobianOptions jo;
+  jo.rel_step = opt.rel_step;
+  const Eigen::MatrixXd jac = linear::jacobian(eval, x0, n + nf, scale, jo);
+  lm.a = jac.block(0, 0, n, n);
+  lm.b_zi = jac.block(0, n, n, 6);
+  lm.b_zid = jac.block(0, n + 6, n, 6);
+  lm.c_force = jac.block(n, 0, nf, n);
+  lm.d_zi = jac.block(n, n, nf, 6);
+  lm.d_zid = jac.block(n, n + 6, nf, 6);
+  std::vector<double> out(n + nf);
+  eval(x0.data(), out.data());
+  lm.force0 = Eigen::Map<const Eigen::VectorXd>(out.data() + n, nf);
+  lm.branches = equilibrium_branches(m, lm.equilibrium, lm.force0, opt.slipping);
+  return lm;
+}
+
+std::vector<linear::Mode> model_modes(const LinearModel& lm, const linear::ModalOptions& opt) {
+  return linear::modal_analysis(lm.a, lm.layout, opt);
+}
+
+linear::FrequencyResponse model_frequency_response(const LinearModel& lm, int input,
+                                                   const std::vector<double>& frequency_hz) {
+  if (input < 1 || input > 6) throw Error(fmt::format("rail input ZI({}) does not exist: 1..6", input));
+  const int j = input - 1;
+  return linear::frequency_response(lm.a, lm.b_zi.col(j), lm.b_zid.col(j), lm.c_force, lm.d_zi.col(j),
+                                    lm.d_zid.col(j), frequency_hz);
+}
+
+ReferenceRun reference_run(const Model& m, const RunOptions& o, const linear::DenseOptions& dense) {
+  ReferenceRun rr;
+  Results& res = rr.results;
+  State s = static_equilibrium(m);
+  res.initial_deflections = initial_deflections(m, s);
+  const int n = m.n_state();
+  const double h = m.deltat;
+  const int every = o.print_every_steps > 0 ? o.print_every_steps : 1;
+  constexpr double time_eps = 1e-9;
+  std::vector<double> times;
+  for (long i = 0; i <= m.n_steps; ++i) {
+    const double t = static_cast<double>(i) * h;
+    if (i % every == 0 && t >= o.store_from_s - time_eps && t <= o.store_to_s + time_eps) times.push_back(t);
+  }
+  Frame proto;
+  proto.y.assign(n, 0.0);
+  proto.ydot.assign(n, 0.0);
+  proto.force.assign(m.n_force, 0.0);
+  proto.zi.assign(6, 0.0);
+  proto.zid.assign(6, 0.0);
+  res.history.assign(times.size(), proto);
+  std::size_t i_hist = 0;
+
+  Workspace ws(m);
+  auto pure = [&](double t, const double* y, double* dydt) {
+    prepare(m, y, ws);
+    derivatives(m, s.slip, t, y, dydt, ws);
+  };
+  auto observer = [&](double t, const double* y) {
+    if (i_hist >= res.history.size()) return;
+    Frame& f = res.history[i_hist++];
+    f.t = t;
+    std::copy(y, y + n, f.y.begin());
+    pure(t, y, f.ydot.data());
+    std::copy(ws.force.begin(), ws.force.end(), f.force.begin());
+    std::copy(ws.zi.begin(), ws.zi.end(), f.zi.begin());
+    std::copy(ws.zid.begin(), ws.zid.end(), f.zid.begin());
+  };
+  std::vector<double> scratch(n);
+  EventCache cache(m);
+  cache.m = &m;
+  cache.slip = &s.slip;
+  auto hook = [&](double t, const double* y) {
+    pure(t, y, scratch.data());
+    const bool changed = !same_slip(ws.slip_next, s.slip);
+    s.slip = ws.slip_next;  // commit at the accepted step, as the fixed-step run does
+    if (changed) cache.valid = false;
+    return changed;
+  };
+
+  // the events: separations (and re-contacts), flange contact, side-bearing contact, centre plate lift
+  std::vector<linear::EventFunction> ev;
+  struct Meaning {
+    std::string falling, rising;
+    int spring;
+  };
+  std::vector<Meaning> meaning;
+  using Dir = linear::EventFunction::Direction;
+  for (int k : separating_springs) {
+    if (k >= m.n_springs) break;
+    ev.push_back({m.force_names[k], [&cache, k](double t, const double* y) { return cache.at(t, y).force[k]; },
+                  Dir::either});
+    meaning.push_back({m.force_names[k] + " separation", m.force_names[k] + " contact", k + 1});
+  }
+  for (int b = 0; b < 2; ++b) {
+    const double gage = m.core->truck[b].lateral.gage;
+    ev.push_back({fmt::format("flange {}", truck_name[b]),
+                  [&cache, &m, b, gage](double t, const double* y) {
+                    return std::abs(flange_deflection(m, b, y, cache.at(t, y).zi)) - gage;
+                  },
+                  Dir::either});
+    meaning.push_back({fmt::format("flange {} release", truck_name[b]), fmt::format("flange {} contact", truck_name[b]), 0});
+    const double mcpl = m.core->truck[b].roll.mcpl;
+    const int k6 = 6 * b + 5;
+    ev.push_back({fmt::format("centre plate {}", truck_name[b]),
+                  [&cache, mcpl, k6](double t, const double* y) { return mcpl - std::abs(cache.at(t, y).force[k6]); },
+                  Dir::either});
+    meaning.push_back({fmt::format("centre plate {} lift", truck_name[b]),
+                       fmt::format("centre plate {} reseat", truck_name[b]), 0});
+    if (m.program == Program::FRATX1) {
+      const double gap = m.core->truck[b].roll.gap;
+      ev.push_back({fmt::format("side bearing {}", truck_name[b]),
+                    [&m, b, gap](double, const double* y) { return std::abs(roll_deflection_fratx1(m, b, y)) - gap; },
+                    Dir::either});
+      meaning.push_back({fmt::format("side bearing {} release", truck_name[b]),
+                         fmt::format("side bearing {} contact", truck_name[b]), 0});
+    }
+  }
+
+  std::vector<double> y = s.y;
+  const double t_end = static_cast<double>(m.n_steps) * h;
+  rr.report = linear::integrate_dense(pure, 0.0, t_end, y, times, observer, ev, hook, dense);
+  res.history.resize(i_hist);
+  for (const linear::EventHit& e : rr.report.events) {
+    const Meaning& mm = meaning[e.event];
+    rr.events.push_back({e.falling ? mm.falling : mm.rising, e.falling ? mm.spring : 0, e.t});
+    if (e.falling && mm.spring > 0 && res.separations.size() < 100) res.separations.push_back({mm.spring, e.t});
+  }
+  res.steps = rr.report.steps;
+  return rr;
+}
+
+Convergence converge(const Model& m, const RunOptions& o, double tolerance, const linear::DenseOptions& dense) {
+  Convergence cv;
+  cv.tolerance = tolerance;
+  cv.reference = reference_run(m, o, dense);
+  const std::vector<const Channel*> channels = selected_channels(m.input);
+  const TimeHistory ref = tabulate(m, cv.reference.results, channels);
+  std::array<TimeHistory, 3> th;
+  for (int i = 0; i < 3; ++i) {
+    const int f = 1 << i;
+    Model mi = m;
+    mi.deltat = m.deltat / f;
+    mi.n_steps = m.n_steps * f;
+    RunOptions oi = o;
+    oi.print_every_steps = (o.print_every_steps > 0 ? o.print_every_steps : 1) * f;
+    oi.debug_frames = false;
+    const Results r = run(mi, oi);
+    if (r.failure) throw NumericalError(r.failure->t, r.failure->dof,
+                                        fmt::format("DELTAT = {} s: {}", mi.deltat, r.failure->message));
+    cv.deltat[i] = mi.deltat;
+    cv.steps[i] = r.steps;
+    th[i] = tabulate(mi, r, channels);
+    if (th[i].t.size() != ref.t.size())
+      throw Error(fmt::format("DELTAT = {} s stored {} frames, the reference {}", mi.deltat, th[i].t.size(), ref.t.size()));
+  }
+  double worst = -1.0;
+  bool ok[3] = {true, true, true};
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    ChannelConvergence cc;
+    cc.key = std::string(channels[c]->key);
+    cc.unit = std::string(channels[c]->unit);
+    for (double v : ref.series[c].values) cc.scale = std::max(cc.scale, std::abs(v));
+    const double allowed = tolerance * (cc.scale > 0.0 ? cc.scale : 1.0);
+    for (int i = 0; i < 3; ++i) {
+      double e = 0.0;
+      for (std::size_t j = 0; j < ref.t.size(); ++j)
+        e = std::max(e, std::abs(th[i].series[c].values[j] - ref.series[c].values[j]));
+      cc.max_error[i] = e;
+      if (!(e <= allowed)) ok[i] = false;
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    cc.order = cc.max_error[1] > 0.0 && cc.max_error[0] > 0.0 ? std::log2(cc.max_error[0] / cc.max_error[1]) : nan;
+    cc.order_fine = cc.max_error[2] > 0.0 && cc.max_error[1] > 0.0 ? std::log2(cc.max_error[1] / cc.max_error[2]) : nan;
+    const double rel = cc.max_error[0] / (cc.scale > 0.0 ? cc.scale : 1.0);
+    if (rel > worst) {
+      worst = rel;
+      cv.worst_channel = cc.key;
+    }
+    cv.channels.push_back(std::move(cc));
+  }
+  for (int i = 0; i < 3; ++i)
+    if (ok[i]) {
+      cv.largest_ok_deltat = cv.deltat[i];
+      break;
+    }
+  return cv;
+}
+
+}  // namespace frate
