@@ -213,8 +213,10 @@ TEST(LinearRk4, ObservedOrderIsFour) {
   double err[2];
   for (int i = 0; i < 2; ++i) {
     std::vector<double> y = {0.0, 1.0};
-    fl::integrate_rk4(harmonic, 0.0, 1.0, 50L << i, y);
-    err[i] = std::abs(y[1] - std::cos(w0));
+    err[i] = 0.0;  // the largest error over the run (at a whole period it nearly cancels)
+    fl::integrate_rk4(harmonic, 0.0, 1.0, 50L << i, y, [&](double t, const double* s) {
+      err[i] = std::max(err[i], std::abs(s[1] - std::cos(w0 * t)));
+    });
   }
   EXPECT_NEAR(std::log2(err[0] / err[1]), 4.0, 0.1);
 }
