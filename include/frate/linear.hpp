@@ -59,6 +59,9 @@ struct Mode {
   int reference_dof = 0;                  // the DOF the shape is normalised on
   std::vector<int> dominant;              // DOFs with energy_share >= 0.1, largest first
   std::string name;                       // "carbody bounce", "lower sway", ... or "" when unclear
+  /// Carbody roll centre above its c.g., in: Re(X3/PHI3) (a point z above the c.g. moves
+  /// X3 − z·PHI3); negative below (lower sway). NaN without X3/PHI3 or with PHI3 = 0.
+  double roll_centre_in = 0.0;
   double speed_mph_lr = 0.0;              // V = f·Lr: joint passing at f, mph
   double speed_mph_half = 0.0;            // V/2: the joints' second harmonic at f, mph
 };

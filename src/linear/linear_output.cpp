@@ -65,9 +65,11 @@ std::string modes_table(const LinearModel& lm, const std::vector<linear::Mode>& 
   int i = 0;
   for (const linear::Mode& md : modes) {
     if (!md.oscillatory) continue;
+    std::string name = md.name.empty() ? "-" : md.name;
+    if (name.find("sway") != std::string::npos && std::isfinite(md.roll_centre_in))
+      name += fmt::format(" (rc {:+.0f} in)", md.roll_centre_in);
     s += fmt::format("{:>3}  {:>9.4f}  {:>7.4f}  {:>9.2f}  {:>9.2f}  {:<34}  {}\n", ++i, md.frequency_hz,
-                     md.damping_ratio, md.speed_mph_lr, md.speed_mph_half, md.name.empty() ? "-" : md.name,
-                     dominant_list(md, lm.layout));
+                     md.damping_ratio, md.speed_mph_lr, md.speed_mph_half, name, dominant_list(md, lm.layout));
   }
   int n_real = 0;
   for (const linear::Mode& md : modes) n_real += md.oscillatory ? 0 : 1;
@@ -78,6 +80,7 @@ std::string modes_table(const LinearModel& lm, const std::vector<linear::Mode>& 
         s += fmt::format("     lambda = {:>12.4f} 1/s  (time constant {:.4g} s)  {}  {}\n", md.lambda.real(),
                          -1.0 / md.lambda.real(), md.name.empty() ? "-" : md.name, dominant_list(md, lm.layout));
   }
+  s += "rc: the carbody roll centre above (+) or below (-) its c.g.\n";
   s += fmt::format("\nJOINTED RAIL: Lr = {} ft; V = f*Lr puts the joint passing frequency on the mode, V/2 its "
                    "second harmonic.\nBRANCHES AT THE EQUILIBRIUM:\n",
                    opt.rail_length_ft);
@@ -112,6 +115,7 @@ nlohmann::json modes_json(const Model& m, const LinearModel& lm, const std::vect
     o["damped_frequency_hz"] = md.damped_frequency_hz;
     o["damping_ratio"] = md.damping_ratio;
     o["name"] = md.name;
+    if (std::isfinite(md.roll_centre_in)) o["roll_centre_above_cg_in"] = md.roll_centre_in;
     o["reference_dof"] = lm.layout.names[md.reference_dof];
     json dom = json::array();
     for (int k : md.dominant) dom.push_back({{"dof", lm.layout.names[k]}, {"energy_share", md.energy_share[k]}});

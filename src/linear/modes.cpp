@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -75,8 +76,10 @@ std::string group_name(const std::string& group, const Mode& mode, const DofLayo
     // dx = -z·φ), so the centre is at z = X3/PHI3; below the c.g. is the lower sway
     const int ix = index_of(l, "X3"), ip = index_of(l, "PHI3");
     const double sx = ix >= 0 ? mode.energy_share[ix] : 0.0, sp = ip >= 0 ? mode.energy_share[ip] : 0.0;
-    if (sp < 0.05 * (sx + sp)) return "carbody lateral";
-    if (sx < 0.05 * (sx + sp)) return "carbody roll";
+    // a roll centre more than ten radii of gyration away is a translation; within a
+    // quarter of one, a roll about the c.g. (energy shares (ρ/z)² and (z/ρ)²)
+    if (sp < 0.01 * (sx + sp)) return "carbody lateral";
+    if (sx < 0.06 * (sx + sp)) return "carbody roll";
     const double z_rc = (mode.shape[ix] / mode.shape[ip]).real();
     return z_rc < 0.0 ? "lower sway" : "upper sway";
   }
@@ -166,6 +169,11 @@ std::vector<Mode> modal_analysis(const Eigen::MatrixXd& a, const DofLayout& l, c
     std::sort(m.dominant.begin(), m.dominant.end(),
               [&](int p, int q) { return m.energy_share[p] > m.energy_share[q]; });
     m.name = name_mode(m, l);
+    {
+      const int ix = index_of(l, "X3"), ip = index_of(l, "PHI3");
+      m.roll_centre_in = ix >= 0 && ip >= 0 && std::abs(m.shape[ip]) > 0.0 ? (m.shape[ix] / m.shape[ip]).real()
+                                                                            : std::numeric_limits<double>::quiet_NaN();
+    }
     m.speed_mph_lr = joint_resonance_mph(m.frequency_hz, opt.rail_length_ft);
     m.speed_mph_half = 0.5 * m.speed_mph_lr;
     modes.push_back(std::move(m));

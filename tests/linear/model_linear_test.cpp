@@ -83,7 +83,9 @@ TEST(LinearModel, TorsionModeGivesItsOmegaAndZetaWhenDecoupled) {
                                    {"C=300.,1100.,300.,450.,480.,.60E6,\n300.,1100.,300.,450.,480.,.60E6,",
                                     "C=300.,1100.,300.,0.,0.,0.,\n300.,1100.,300.,0.,0.,0.,"},
                                    {"CCP6=.20E6, CCP12=.20E6,", "CCP6=0., CCP12=0.,"},
-                                   {"MLAD = 19.43, 19.43, 19.43, 19.43,", "MLAD = 4*0.,"}});
+                                   {"MLAD = 19.43, 19.43, 19.43, 19.43,", "MLAD = 4*0.,"},
+                                   {"KLAD = .621E5, .690E4, .114E9, .621E5, .690E4, .114E9,\n.621E5, .690E4, .114E9, .621E5, .690E4, .114E9,", "KLAD = 12*0.,"},
+                                   {"CLAD = 70., 52., .14E6, 70., 52., .14E6,\n70., 52., .14E6, 70., 52., .14E6,", "CLAD = 12*0.,"}});
   const frate::LinearModel lm = frate::linearize(model_of(deck));
   const auto eta = led_by(frate::model_modes(lm), lm.layout, "ETA");
   ASSERT_EQ(eta.size(), 1u);
@@ -116,7 +118,17 @@ TEST(LinearModel, UndampedModesAreOrthogonalInTheMassMetric) {
   for (std::size_t i = 0; i < modes.size(); ++i) {
     ASSERT_TRUE(modes[i].oscillatory);
     EXPECT_NEAR(modes[i].damping_ratio, 0.0, 1e-6);
-    for (const auto& v : modes[i].shape) EXPECT_NEAR(v.imag(), 0.0, 1e-6 * std::max(1.0, std::abs(v)));
+    // a real shape, unless the root is repeated (four identical ladings): then any complex
+    // combination within the eigenspace is an eigenvector
+    bool repeated = false;
+    for (std::size_t j = 0; j < modes.size(); ++j)
+      if (j != i && std::abs(modes[i].frequency_hz - modes[j].frequency_hz) < 1e-3 * modes[i].frequency_hz)
+        repeated = true;
+    if (!repeated) {
+      for (const auto& v : modes[i].shape) {
+        EXPECT_NEAR(v.imag(), 0.0, 1e-6 * std::max(1.0, std::abs(v))) << i;
+      }
+    }
     if (modes[i].name.rfind("carbody bounce", 0) == 0 && !bounce) bounce = &modes[i];
     if (modes[i].name.rfind("carbody pitch", 0) == 0 && !pitch) pitch = &modes[i];
     for (std::size_t j = 0; j < i; ++j) {
