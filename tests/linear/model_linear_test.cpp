@@ -233,3 +233,54 @@ TEST(LinearModel, ReferenceRunAgreesWithRk4OnTheSchedule) {
   EXPECT_LT(ez, 1e-4 * sz + 1e-9);
   EXPECT_LT(ep, 1e-3 * sp + 1e-12);
 }
+
+TEST(LinearModel, WheelLiftTimesLieWithinTheRk4Step) {
+  // the example at 18.5 mph (FQ = V/(2·Lr) = .348 Hz) with 1-in joints: wheels 1 and 3 lift
+  const frate::Model m = model_of(edited({{"STARTM=9.5, DELTAT=.005, STOPTM=19.0,", "STARTM=0.0, DELTAT=.005, STOPTM=6.0,"},
+                                          {"FQ=0.297,", "FQ=0.348,"},
+                                          {"DIN=.500,", "DIN=1.00,"}}));
+  frate::RunOptions o = frate::default_run_options(m.input);
+  o.print_every_steps = frate::print_interval_steps(m.input);
+  o.debug_frames = false;
+  const frate::Results rk = frate::run(m, o);
+  frate::linear::DenseOptions d;
+  d.abs_tol = d.rel_tol = 1e-9;
+  const frate::ReferenceRun ref = frate::reference_run(m, o, d);
+  ASSERT_GE(rk.separations.size(), 2u);
+  ASSERT_EQ(ref.results.separations.size(), rk.separations.size());
+  for (std::size_t i = 0; i < rk.separations.size(); ++i) {
+    EXPECT_EQ(ref.results.separations[i].spring, rk.separations[i].spring);
+    // the fixed-step run reports the first step end with zero force
+    EXPECT_GT(ref.results.separations[i].t, rk.separations[i].t - m.deltat - 1e-9);
+    EXPECT_LE(ref.results.separations[i].t, rk.separations[i].t + 1e-9);
+  }
+  int lifts = 0;
+  for (const auto& e : ref.events) lifts += e.what == "F1 separation" || e.what == "F3 separation";
+  EXPECT_EQ(lifts, static_cast<int>(rk.separations.size()));
+}
+
+TEST(LinearModel, Rk4IsFourthOrderOnASmoothDeck) {
+  // a smooth run: the sine input ramped in (S3), joints shallow, the snubbers off and the
+  // side-bearing gap wide, so that no element changes branch and nothing slips
+  const frate::Model m = model_of(edited({{"STARTM=9.5, DELTAT=.005, STOPTM=19.0,", "STARTM=0.0, DELTAT=.005, STOPTM=5.0,"},
+                                          {"SINEIN=.F.,\nRECSIN=.T.,", "SINEIN=.T.,\nRECSIN=.F.,"},
+                                          {"S1= 1., S2= 0.0, S3=.0,", "S1= 0., S2= 0.0, S3=1.0,"},
+                                          {"DIN=.500,", "DIN=.100,"},
+                                          {"GAPB=.01, GAPA=.01,", "GAPB=.1, GAPA=.1,"},
+                                          {"KLSB=.10E6, KLSA=.10E6, CLSB=.10E4, CLSA=.10E4,", "KLSB=0., KLSA=0., CLSB=0., CLSA=0.,"}}));
+  frate::RunOptions o = frate::default_run_options(m.input);
+  o.print_every_steps = frate::print_interval_steps(m.input);
+  frate::linear::DenseOptions d;
+  d.abs_tol = d.rel_tol = 1e-12;
+  const frate::Convergence cv = frate::converge(m, o, 1e-3, d);
+  EXPECT_TRUE(cv.reference.events.empty());
+  EXPECT_DOUBLE_EQ(cv.largest_ok_deltat, 0.005);
+  int checked = 0;
+  for (const auto& c : cv.channels) {
+    if (!(c.max_error[2] > 1e-11 * c.scale)) continue;  // a rail input: exact in both
+    EXPECT_NEAR(c.order, 4.0, 0.6) << c.key;
+    EXPECT_NEAR(c.order_fine, 4.0, 0.6) << c.key;
+    ++checked;
+  }
+  EXPECT_GE(checked, 12);
+}
