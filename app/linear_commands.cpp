@@ -125,6 +125,10 @@ int cmd_modes(const ModesArgs& a) {
 }
 
 int cmd_fresp(const FrespArgs& a) {
+  if (!(a.to_hz > a.from_hz)) {
+    std::cerr << fmt::format("frate fresp: --to ({} Hz) must be above --from ({} Hz)\n", a.to_hz, a.from_hz);
+    return input_error;
+  }
   return guarded([&]() -> int {
     const frate::Model m = load(a);
     frate::LinearizeOptions lo;
