@@ -105,6 +105,7 @@ struct Convergence {
   std::string worst_channel;             // the channel with the largest error/scale at DELTAT
   ReferenceRun reference;
   std::array<long, 3> steps{};
+  std::string note;                      // where the reference's model differs from the runs'
 };
 /// Throws NumericalError when one of the runs fails.
 Convergence converge(const Model& m, const RunOptions& o, double tolerance,

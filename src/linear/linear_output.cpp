@@ -169,6 +169,7 @@ std::string convergence_table(const Convergence& cv) {
   else
     s += fmt::format("no DELTAT tried keeps every channel within tolerance (worst: {})\n", cv.worst_channel);
   s += fmt::format("largest error relative to scale at DELTAT: {}\n", cv.worst_channel);
+  if (!cv.note.empty()) s += "note: " + cv.note + "\n";
   return s;
 }
 

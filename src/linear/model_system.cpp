@@ -185,6 +185,8 @@ LinearModel linearize(const Model& m0, const LinearizeOptions& opt) {
   eval(x0.data(), out.data());
   lm.force0 = Eigen::Map<const Eigen::VectorXd>(out.data() + n, nf);
   lm.branches = equilibrium_branches(m, lm.equilibrium, lm.force0, opt.slipping);
+  if (m.core->modal_lag && m.program == Program::FRATX1)
+    lm.branches.push_back({"modal lag (compat 1981)", "left out: the derivative is linearised as a pure function"});
   return lm;
 }
 
@@ -306,6 +308,9 @@ Convergence converge(const Model& m, const RunOptions& o, double tolerance, cons
   Convergence cv;
   cv.tolerance = tolerance;
   cv.reference = reference_run(m, o, dense);
+  if (m.core->modal_lag && m.program == Program::FRATX1)
+    cv.note = "compat 1981: the RK4 runs carry the 1981 one-evaluation modal lag and the reference does not, "
+              "so the errors include the lag; run the documented model to measure the step error alone";
   const std::vector<const Channel*> channels = selected_channels(m.input);
   const TimeHistory ref = tabulate(m, cv.reference.results, channels);
   std::array<TimeHistory, 3> th;

@@ -90,8 +90,8 @@ TEST(LinearModel, TorsionModeGivesItsOmegaAndZetaWhenDecoupled) {
   const auto eta = led_by(frate::model_modes(lm), lm.layout, "ETA");
   ASSERT_EQ(eta.size(), 1u);
   // RF = 5.0 Hz, ZETA = .02; what remains of the coupling is K(4) through COEF(7), COEF(8)
-  EXPECT_NEAR(eta[0].frequency_hz, 5.0, 5e-3);
-  EXPECT_NEAR(eta[0].damping_ratio, 0.02, 2e-4);
+  EXPECT_NEAR(eta[0].frequency_hz, 5.0, 5e-4);
+  EXPECT_NEAR(eta[0].damping_ratio, 0.02, 2e-5);
   EXPECT_EQ(eta[0].name, "carbody torsion");
 }
 
