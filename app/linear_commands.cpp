@@ -9,8 +9,10 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "frate/compat.hpp"
@@ -79,6 +81,8 @@ int guarded(F&& body) {
     return other;
   }
 }
+
+std::string events_csv(const std::vector<frate::LocatedEvent>& events);
 
 frate::Model load(const DeckArgs& a) {
   std::optional<frate::Program> p;
@@ -164,14 +168,54 @@ int cmd_converge(const ConvergeArgs& a) {
     frate::write_convergence_csv(cv, csv);
     const std::string path = (fs::path(a.out) / "converge.csv").string();
     frate::write_file_atomic(path, csv.str());
-    std::ostringstream ev;
-    ev << "event,spring,t_s\n";
-    for (const auto& e : cv.reference.events) ev << fmt::format("{},{},{:.7f}\n", e.what, e.spring, e.t);
     const std::string evpath = (fs::path(a.out) / "events.csv").string();
-    frate::write_file_atomic(evpath, ev.str());
+    frate::write_file_atomic(evpath, events_csv(cv.reference.events));
     const auto plots = frate::write_convergence_plot(cv, a.out);
     std::cout << fmt::format("wrote {}, {} ({} events){}\n", path, evpath, cv.reference.events.size(),
                              plots.empty() ? "" : ", converge.png/svg");
+    return ok;
+  });
+}
+
+struct ReferenceArgs : DeckArgs {
+  double rtol = 1e-8, atol = 1e-8, max_step = 0.0;
+};
+
+std::string events_csv(const std::vector<frate::LocatedEvent>& events) {
+  std::string s = "event,spring,t_s\n";
+  for (const auto& e : events) s += fmt::format("{},{},{:.7f}\n", e.what, e.spring, e.t);
+  return s;
+}
+
+int cmd_reference(const ReferenceArgs& a) {
+  return guarded([&]() -> int {
+    const frate::Model m = load(a);
+    frate::RunOptions o = frate::default_run_options(m.input);
+    o.print_every_steps = frate::print_interval_steps(m.input);
+    frate::linear::DenseOptions d;
+    d.rel_tol = a.rtol;
+    d.abs_tol = a.atol;
+    d.max_step_s = a.max_step;
+    const frate::ReferenceRun rr = frate::reference_run(m, o, d);
+    const auto channels = frate::selected_channels(m.input);
+    const frate::TimeHistory th = frate::tabulate(m, rr.results, channels);
+    make_dir(a.out);
+    std::ostringstream csv;
+    frate::write_csv(th, csv);
+    frate::write_file_atomic((fs::path(a.out) / "timehistory.csv").string(), csv.str());
+    frate::write_file_atomic((fs::path(a.out) / "events.csv").string(), events_csv(rr.events));
+    nlohmann::json js = frate::summary_json(m.input, m.compat, rr.results, th);
+    js["integrator"] = {{"method", "Boost.Odeint runge_kutta_dopri5, dense output"},
+                        {"rel_tol", a.rtol},
+                        {"abs_tol", a.atol},
+                        {"steps", rr.report.steps},
+                        {"evaluations", rr.report.evaluations},
+                        {"restarts", rr.report.restarts}};
+    frate::write_file_atomic((fs::path(a.out) / "summary.json").string(), js.dump(2) + "\n");
+    std::cout << fmt::format("dopri5: {} steps, {} evaluations, {} events; wrote {}/timehistory.csv ({} rows, {} "
+                             "channels), events.csv, summary.json\n",
+                             rr.report.steps, rr.report.evaluations, rr.events.size(), a.out, th.t.size(),
+                             th.series.size());
     return ok;
   });
 }
@@ -209,4 +253,13 @@ void add_linear_commands(CLI::App& app, int& exit_code) {
   conv->add_option("--rtol", ca->rtol, "reference relative tolerance")->capture_default_str()->check(CLI::PositiveNumber);
   conv->add_option("--atol", ca->atol, "reference absolute tolerance")->capture_default_str()->check(CLI::PositiveNumber);
   conv->callback([ca, &exit_code] { exit_code = cmd_converge(*ca); });
+
+  auto ra = std::make_shared<ReferenceArgs>();
+  auto* ref = app.add_subcommand(
+      "reference", "run a deck with the error-controlled dopri5 integrator: the run's schedule, located events");
+  add_deck(ref, *ra, "reference-out");
+  ref->add_option("--rtol", ra->rtol, "relative tolerance")->capture_default_str()->check(CLI::PositiveNumber);
+  ref->add_option("--atol", ra->atol, "absolute tolerance (in, in/s, rad)")->capture_default_str()->check(CLI::PositiveNumber);
+  ref->add_option("--max-step", ra->max_step, "largest step, s (0: no limit)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  ref->callback([ra, &exit_code] { exit_code = cmd_reference(*ra); });
 }

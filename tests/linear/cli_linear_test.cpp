@@ -94,3 +94,30 @@ TEST(LinearCli, ConvergeWritesTheTableAndTheEvents) {
   EXPECT_EQ(frate::testing::slurp(d / "events.csv").rfind("event,spring,t_s\n", 0), 0u);
   EXPECT_FALSE(has_temp_files(d));
 }
+
+TEST(LinearCli, ReferenceRunsOnTheFixedStepSchedule) {
+  const fs::path d = fresh_dir("reference");
+  fs::create_directories(d);
+  std::string deck = frate::testing::slurp(x1);
+  deck.replace(deck.find("STARTM=9.5, DELTAT=.005, STOPTM=19.0,"), 37, "STARTM=0.5, DELTAT=.005, STOPTM=2.0,");
+  std::ofstream(d / "short.nml") << deck;
+  const auto r = frate::testing::frate("reference " + (d / "short.nml").string() + " --out " + (d / "ref").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto f = frate::testing::frate("run " + (d / "short.nml").string() + " --quiet --out " + (d / "rk4").string());
+  ASSERT_EQ(f.status, 0) << f.output;
+  // the same header and the same time column, row by row
+  std::ifstream a(d / "ref" / "timehistory.csv"), b(d / "rk4" / "timehistory.csv");
+  std::string la, lb;
+  int rows = 0;
+  while (std::getline(a, la)) {
+    ASSERT_TRUE(static_cast<bool>(std::getline(b, lb)));
+    if (rows == 0) EXPECT_EQ(la, lb);
+    else EXPECT_EQ(la.substr(0, la.find(',')), lb.substr(0, lb.find(',')));
+    ++rows;
+  }
+  EXPECT_FALSE(static_cast<bool>(std::getline(b, lb)));
+  EXPECT_GT(rows, 10);
+  const auto j = nlohmann::json::parse(frate::testing::slurp(d / "ref" / "summary.json"));
+  EXPECT_GT(j["integrator"]["steps"].get<long>(), 100);
+  EXPECT_TRUE(fs::exists(d / "ref" / "events.csv"));
+}
