@@ -123,7 +123,9 @@ int cmd_modes(const ModesArgs& a) {
     make_dir(a.out);
     const std::string path = (fs::path(a.out) / "modes.json").string();
     frate::write_file_atomic(path, frate::modes_json(m, lm, modes, mo).dump(2) + "\n");
-    std::cout << fmt::format("wrote {}\n", path);
+    const auto pics = frate::write_mode_pictures(m, lm, modes, (fs::path(a.out) / "modes").string());
+    std::cout << fmt::format("wrote {}{}\n", path,
+                             pics.empty() ? "" : fmt::format(" and {} mode pictures in {}/modes/", pics.size(), a.out));
     return ok;
   });
 }

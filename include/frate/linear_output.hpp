@@ -41,4 +41,12 @@ std::vector<std::string> write_fresp_plots(const LinearModel& lm, const linear::
                                            int input, const std::string& dir);
 std::vector<std::string> write_convergence_plot(const Convergence& cv, const std::string& dir);
 
+/// One picture per oscillatory mode (the first `max_modes`): the end view of the carbody and
+/// truck B at rest and displaced by the mode's shape (real part, scaled for the eye), from the
+/// deck's H, HTRK, HAXL and R(1); the carbody's width (120 in) is nominal. Files
+/// mode_NN.png/svg in `dir`. Returns the paths written, without extension.
+std::vector<std::string> write_mode_pictures(const Model& m, const LinearModel& lm,
+                                             const std::vector<linear::Mode>& modes, const std::string& dir,
+                                             int max_modes = 12);
+
 }  // namespace frate

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -234,6 +235,66 @@ std::vector<std::string> write_convergence_plot(const Convergence& cv, const std
   const std::string base = (fs::path(dir) / "converge").string();
   write_plot(spec, base);
   return {base};
+}
+
+std::vector<std::string> write_mode_pictures(const Model& m, const LinearModel& lm,
+                                             const std::vector<linear::Mode>& modes, const std::string& dir,
+                                             int max_modes) {
+  if (!have_pictures()) return {};
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("cannot create {}: {}", dir, ec.message()));
+  const Vehic& v = m.input.vehic;
+  // heights above the rail: axle HAXL, centre plate HAXL + HTRK, carbody c.g. H/2 above it
+  const double z_axle = v.haxl, z_cp = v.haxl + v.htrk, z_cg = z_cp + 0.5 * v.h, z_truck = v.haxl + 0.5 * v.htrk;
+  const double half_car = 60.0, half_truck = 0.5 * v.r[0];
+  auto idx = [&](const char* name) {
+    for (std::size_t k = 0; k < lm.layout.names.size(); ++k)
+      if (lm.layout.names[k] == name) return static_cast<int>(k);
+    return -1;
+  };
+  const int ix3 = idx("X3"), iz3 = idx("Z3"), ip3 = idx("PHI3"), ix1 = idx("X1"), iz1 = idx("Z1"), ip1 = idx("PHI1");
+  // a box (x0..x1, z0..z1) of a body with c.g. (0, zc) moved by (X, Z, φ): dx = X - (z - zc)φ, dz = Z + xφ
+  auto box = [](double x0, double x1, double z0, double z1, double zc, double X, double Z, double ph, Curve& c) {
+    const double px[5] = {x0, x1, x1, x0, x0}, pz[5] = {z0, z0, z1, z1, z0};
+    for (int i = 0; i < 5; ++i) {
+      c.x.push_back(px[i] + X - (pz[i] - zc) * ph);
+      c.y.push_back(pz[i] + Z + px[i] * ph);
+    }
+  };
+  std::vector<std::string> out;
+  int n = 0;
+  for (const linear::Mode& md : modes) {
+    if (!md.oscillatory || n >= max_modes) continue;
+    ++n;
+    auto re = [&](int k) { return k >= 0 ? md.shape[k].real() : 0.0; };
+    // scale: the largest corner motion of either body reads 15 % of the carbody height
+    double peak = 0.0;
+    for (double z : {z_cp, z_cp + v.h})
+      for (double x : {-half_car, half_car})
+        peak = std::max({peak, std::abs(re(ix3) - (z - z_cg) * re(ip3)), std::abs(re(iz3) + x * re(ip3))});
+    for (double x : {-half_truck, half_truck})
+      peak = std::max({peak, std::abs(re(ix1)) + std::abs(v.htrk * re(ip1)), std::abs(re(iz1) + x * re(ip1))});
+    const double s = peak > 0.0 ? 0.15 * v.h / peak : 0.0;
+    PlotSpec spec;
+    spec.title = fmt::format("mode {}: {:.3f} Hz, zeta {:.3f}, {} (end view, truck B)", n, md.frequency_hz,
+                             md.damping_ratio, md.name.empty() ? "-" : md.name);
+    spec.x_label = "lateral, in";
+    spec.y_label = "height above rail, in";
+    spec.width_px = 900;
+    spec.height_px = 900;
+    Curve rest_car{"at rest", {}, {}}, rest_truck{"", {}, {}}, car{"carbody", {}, {}}, truck{"truck B", {}, {}};
+    box(-half_car, half_car, z_cp, z_cp + v.h, z_cg, 0, 0, 0, rest_car);
+    box(-half_truck, half_truck, z_axle - 6.0, z_cp, z_truck, 0, 0, 0, rest_truck);
+    box(-half_car, half_car, z_cp, z_cp + v.h, z_cg, s * re(ix3), s * re(iz3), s * re(ip3), car);
+    box(-half_truck, half_truck, z_axle - 6.0, z_cp, z_truck, s * re(ix1), s * re(iz1), s * re(ip1), truck);
+    rest_truck.label = "at rest (truck)";
+    spec.curves = {rest_car, rest_truck, car, truck};
+    const std::string base = (fs::path(dir) / fmt::format("mode_{:02d}", n)).string();
+    write_plot(spec, base);
+    out.push_back(base);
+  }
+  return out;
 }
 
 }  // namespace frate

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "frate/pictures.hpp"
 #include "support/command.hpp"
 
 namespace fs = std::filesystem;
@@ -46,6 +47,10 @@ TEST(LinearCli, ModesWritesModesJson) {
   EXPECT_NEAR(first["speed_mph_f_times_lr"].get<double>(), first["frequency_hz"].get<double>() * 39 * 15 / 22, 1e-9);
   EXPECT_DOUBLE_EQ(first["shape"]["X3"]["magnitude"].get<double>(), 1.0);  // normalised on its largest DOF
   EXPECT_FALSE(has_temp_files(d));
+  if (frate::have_pictures()) {
+    EXPECT_TRUE(fs::exists(d / "modes" / "mode_01.png"));
+    EXPECT_TRUE(fs::exists(d / "modes" / "mode_12.svg"));
+  }
   const auto s = frate::testing::frate("modes " + x1 + " --slipping --out " + d.string());
   ASSERT_EQ(s.status, 0) << s.output;
   EXPECT_EQ(nlohmann::json::parse(frate::testing::slurp(d / "modes.json"))["friction_sliders"], "slipping");
