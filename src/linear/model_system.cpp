@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <memory>
 
 #include <fmt/format.h>
 
@@ -45,23 +44,20 @@ bool same_slip(const std::array<SlipMemory, 2>& a, const std::array<SlipMemory, 
   return true;
 }
 
-/// The model on the branches asked for. Slipping: KS4 and KS6 zero (the slider force is
-/// saturated, so a small motion changes it by nothing); the local dampers CS remain.
-/// Side-bearing contact: the roll gap closed (GAP = 0), so that d6 = 0 is on the contact
-/// branch F = K(6)·d + C(6)·ḋ + snubbers (elements::TruckRoll).
+/// The model on the branches asked for, rebuilt from its deck through the public API.
+/// Slipping: KLSB = KLSA = 0, so KS4 = 2·KLSB and KS6 = KLSB·(R(12)/2)² vanish (the slider
+/// force is saturated, so a small motion changes it by nothing); the local dampers CS
+/// (CLSB, CLSA) remain. Side-bearing contact: GAPB = GAPA = 0, so that d6 = 0 is on the
+/// contact branch F = K(6)·d + C(6)·ḋ + snubbers (elements::TruckRoll).
 Model branch_model(const Model& m, const LinearizeOptions& opt) {
   if (!opt.slipping && !opt.side_bearing_contact) return m;
-  Model s = m;
-  auto core = std::make_shared<ModelCore>(*m.core);
-  for (auto& t : core->truck) {
-    if (opt.slipping) {
-      t.vertical.snubber.ks = 0.0;
-      t.roll.snubber.ks = 0.0;
-    }
-    if (opt.side_bearing_contact) t.roll.gap = 0.0;
-  }
-  s.core = core;
-  return s;
+  Input in = m.input;
+  if (opt.slipping) in.vehic.klsb = in.vehic.klsa = 0.0;
+  if (opt.side_bearing_contact) in.vehic.gapb = in.vehic.gapa = 0.0;
+  Model b = build_model(in, m.compat);
+  b.deltat = m.deltat;
+  b.n_steps = m.n_steps;
+  return b;
 }
 
 /// Flange deflection d2 of truck b (elements/truck.hpp): XI - (X + (HAXL/2)φ).
@@ -107,10 +103,10 @@ std::vector<BranchState> equilibrium_branches(const Model& m, const State& eq, c
                    : in_gap ? "inside the side-bearing gap: centre plate rocking, KCP, CCP"
                             : "side-bearing contact: K, C and the roll snubber"});
     out.push_back({fmt::format("F{} vertical {} friction snubber", 6 * b + 4, truck_name[b]),
-                   p.vertical.snubber.ks == 0.0 ? "no local-structure spring"
-                   : slipping ? "slider slipping: KS4 contributes no stiffness, CS4 remains"
-                              : fmt::format("slider stuck: KS4 = {:.4g} lb/in in parallel with K(4)",
-                                            p.vertical.snubber.ks)});
+                   slipping ? "slider slipping: KS4 contributes no stiffness, CS4 remains"
+                   : p.vertical.snubber.ks == 0.0
+                       ? "no local-structure spring (KLSB/KLSA = 0)"
+                       : fmt::format("slider stuck: KS4 = {:.4g} lb/in in parallel with K(4)", p.vertical.snubber.ks)});
     if (p.vertical.hydraulic.c > 0.0 || p.roll.hydraulic.c > 0.0)
       out.push_back({fmt::format("hydraulic snubbers {}", truck_name[b]),
                      "one-sided dampers at zero rate: the mean of the two slopes (C/2)"});

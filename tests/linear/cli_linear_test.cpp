@@ -53,6 +53,7 @@ TEST(LinearCli, ModesWritesModesJson) {
   }
   const auto s = frate::testing::frate("modes " + x1 + " --slipping --out " + d.string());
   ASSERT_EQ(s.status, 0) << s.output;
+  EXPECT_NE(s.output.find("slider slipping: KS4 contributes no stiffness, CS4 remains"), std::string::npos) << s.output;
   EXPECT_EQ(nlohmann::json::parse(frate::testing::slurp(d / "modes.json"))["friction_sliders"], "slipping");
 }
 
