@@ -3,7 +3,8 @@ BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 DEBIAN_PACKAGES = cmake g++ make pkg-config python3 libeigen3-dev libfmt-dev libcli11-dev \
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libplplot-dev \
-  plplot-driver-cairo libtomlplusplus-dev libopenmpi-dev openmpi-bin libfftw3-dev clang libclang-rt-14-dev
+  plplot-driver-cairo libtomlplusplus-dev libopenmpi-dev openmpi-bin libfftw3-dev libboost-dev \
+  clang libclang-rt-14-dev
 DEMO_OUT ?= demo-out
 
 .PHONY: all build build-all deps test test-fast check-sanitize fuzz-build fuzz-smoke demo bench fuzz clean

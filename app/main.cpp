@@ -25,6 +25,7 @@
 #include "frate/track_geometry.hpp"
 #include "exit_codes.hpp"
 #include "outputs_guard.hpp"
+#include "linear_commands.hpp"
 #include "sweep_command.hpp"
 
 namespace fs = std::filesystem;
@@ -243,6 +244,7 @@ int main(int argc, char** argv) {
 
   int sweep_exit = ok;
   add_sweep_command(app, sweep_exit);
+  add_linear_commands(app, sweep_exit);
 
   try {
     app.parse(argc, argv);

@@ -24,6 +24,7 @@ struct Memory;
 struct Workspace;
 struct Energy;
 struct Channel;
+struct ModelCore;  // the parts both vehicles share: trucks, carbody, ladings (src/vehicles/common/core.hpp)
 
 /// The motion of a named point of a body: lateral x, vertical z, roll φ (in, in, rad),
 /// with their first and second time derivatives.
@@ -39,6 +40,10 @@ class Vehicle {
 
   /// "FRATX1", "FRATF1".
   virtual std::string_view name() const = 0;
+
+  /// The trucks, carbody and ladings every vehicle is made of (their springs' breakpoints
+  /// are what the linearisation and event location read).
+  virtual const ModelCore& common() const = 0;
 
   /// dy/dt at (t, y) with the memory `mem`: a pure function of its arguments. Fills
   /// ws.force, ws.rail and ws.next (the memory to commit if this state is accepted).

@@ -391,13 +391,31 @@ PointMotion Fratf1::lading_attachment(const Model& m, int i, const FrameView& f)
 }
 
 namespace {
-constexpr std::string_view points[] = {"lading1.attachment", "lading2.attachment", "lading3.attachment",
-                                       "lading4.attachment"};
+constexpr std::string_view points[] = {"carbody.centre_plate.B", "carbody.centre_plate.A", "lading1.attachment",
+                                       "lading2.attachment", "lading3.attachment", "lading4.attachment"};
 }  // namespace
 
 std::span<const std::string_view> Fratf1::point_names() const { return points; }
 
 PointMotion Fratf1::point_motion(const Model& m, std::string_view point, const FrameView& f) const {
+  for (int b = 0; b < 2; ++b) {
+    if (point != (b == 0 ? "carbody.centre_plate.B" : "carbody.centre_plate.A")) continue;
+    // the flatcar at a truck, as its springs see it (linear levers, modal locations 2-4 | 7-9):
+    // z at the centre plate, x at the spring-5 point, φ the section roll
+    const DofIndex& d = m.dof;
+    const double s = b == 0 ? 1.0 : -1.0;
+    const TruckLocations& loc = truck_loc[b];
+    PointMotion p;
+    auto one = [&](auto q, double& x, double& z, double& phi) {
+      z = q(d.z_c) + s * c_.half_l * q(d.theta) + modal(m, loc.z, q);
+      x = q(d.x_c) + c_.cp_lever * q(d.phi_c) + s * c_.half_l * q(d.alpha) + modal(m, loc.x, q);
+      phi = q(d.phi_c) + modal(m, loc.phi, q);
+    };
+    one([&](int k) { return f.y[2 * k + 1]; }, p.x, p.z, p.phi);
+    one([&](int k) { return f.y[2 * k]; }, p.xd, p.zd, p.phid);
+    one([&](int k) { return f.ydot[2 * k]; }, p.xdd, p.zdd, p.phidd);
+    return p;
+  }
   for (int i = 0; i < c_.n_lading; ++i)
     if (point == fmt::format("lading{}.attachment", i + 1)) return lading_attachment(m, i, f);
   throw Error(fmt::format("FRATF1 has no point '{}'", point));

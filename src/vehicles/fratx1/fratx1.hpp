@@ -84,6 +84,7 @@ class Fratx1 final : public Vehicle {
   const TorsionMode& mode() const { return t_; }
 
   std::string_view name() const override { return "FRATX1"; }
+  const ModelCore& common() const override { return c_; }
   void derivatives(const Model& m, const Memory& mem, double t, const double* y, double* dydt,
                    Workspace& ws) const override;
   void rates_from_forces(const Model& m, const double* y, const double* force, const double* creep,
