@@ -19,7 +19,9 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT IMPORTED_TARGET plplot-c++)
-pkg_check_modules(TOMLPP IMPORTED_TARGET tomlplusplus)
+# toml++ is used header-only (TOML_HEADER_ONLY=1): no libtomlplusplus.so to map at start
+find_path(TOMLPP_INCLUDE_DIR toml++/toml.h)
+include(GNUInstallDirs)
 
 set(FRATE_WARNINGS -Wall -Wextra)
 # GCC 12's -Wrestrict misfires inside std::string's operator+ at -O2 (GCC bug 105329)
@@ -30,31 +32,75 @@ if(FRATE_WERROR)
   list(APPEND FRATE_WARNINGS -Werror)
 endif()
 
-# the library: one folder per pipeline stage
+# the generated version header (replaces the FRATE_VERSION compile definition)
+configure_file(include/frate/version.hpp.in ${CMAKE_BINARY_DIR}/include/frate/version.hpp @ONLY)
+
+# the library: one folder per pipeline stage. Static, position-independent (so
+# that shared objects such as the Python module can link it), installed as
+# frate::frate. Public headers use nlohmann::json only; fmt and the MPI-less
+# sweep code are private; Eigen and toml++ are header-only and private.
 file(GLOB_RECURSE FRATE_LIB_SOURCES CONFIGURE_DEPENDS
   src/namelist/*.cpp src/input/*.cpp src/model/*.cpp src/elements/*.cpp
   src/engine/*.cpp src/output/*.cpp src/sweep/*.cpp src/core/*.cpp)
 add_library(frate_lib STATIC ${FRATE_LIB_SOURCES})
-set_target_properties(frate_lib PROPERTIES OUTPUT_NAME frate)
-target_include_directories(frate_lib PUBLIC include PRIVATE src)
+add_library(frate::frate ALIAS frate_lib)
+set_target_properties(frate_lib PROPERTIES OUTPUT_NAME frate EXPORT_NAME frate POSITION_INDEPENDENT_CODE ON)
+target_include_directories(frate_lib
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE src)
 target_compile_options(frate_lib PRIVATE ${FRATE_WARNINGS})
-target_link_libraries(frate_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_definitions(frate_lib PUBLIC FRATE_VERSION="${PROJECT_VERSION}")
-if(PLPLOT_FOUND)
-  target_link_libraries(frate_lib PRIVATE PkgConfig::PLPLOT)
-  target_compile_definitions(frate_lib PRIVATE FRATE_HAVE_PLPLOT=1)
-endif()
-if(TOMLPP_FOUND)
-  target_link_libraries(frate_lib PRIVATE PkgConfig::TOMLPP)
-  target_compile_definitions(frate_lib PUBLIC FRATE_HAVE_TOML=1)
+target_link_libraries(frate_lib
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt $<BUILD_INTERFACE:Eigen3::Eigen> ${CMAKE_DL_LIBS})
+target_compile_definitions(frate_lib PRIVATE
+  FRATE_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  FRATE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/frate")
+if(TOMLPP_INCLUDE_DIR)
+  target_include_directories(frate_lib SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR})
+  target_compile_definitions(frate_lib PRIVATE FRATE_HAVE_TOML=1 TOML_HEADER_ONLY=1)
 endif()
 
-# the command
+# pictures: PLplot lives only in this plugin, loaded by dlopen when a picture is written
+if(PLPLOT_FOUND)
+  add_library(frate_plplot MODULE src/plugins/plplot_pictures.cpp)
+  set_target_properties(frate_plplot PROPERTIES PREFIX "" OUTPUT_NAME frate_plplot
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+  target_include_directories(frate_plplot PRIVATE include src)
+  target_compile_options(frate_plplot PRIVATE ${FRATE_WARNINGS})
+  target_link_libraries(frate_plplot PRIVATE PkgConfig::PLPLOT fmt::fmt)
+  install(TARGETS frate_plplot LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/frate)
+endif()
+
+# the command: the library linked statically; no MPI, no PLplot (see frate_mpi)
 file(GLOB FRATE_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
-add_executable(frate ${FRATE_APP_SOURCES})
-target_compile_options(frate PRIVATE ${FRATE_WARNINGS})
-target_link_libraries(frate PRIVATE frate_lib CLI11::CLI11)
+add_library(frate_app_objects OBJECT ${FRATE_APP_SOURCES})
+target_compile_options(frate_app_objects PRIVATE ${FRATE_WARNINGS})
+target_link_libraries(frate_app_objects PRIVATE frate_lib fmt::fmt CLI11::CLI11)
+add_executable(frate $<TARGET_OBJECTS:frate_app_objects>)
+target_link_libraries(frate PRIVATE frate_lib fmt::fmt)
 set_target_properties(frate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(TARGET frate_plplot)
+  add_dependencies(frate frate_plplot)
+endif()
+# what plain `make` builds: the commands, the plugin and the Python module
+add_custom_target(frate_commands ALL)
+add_dependencies(frate_commands frate)
+
+# installation: headers, the library, the command, frateConfig.cmake
+include(CMakePackageConfigHelpers)
+install(TARGETS frate_lib EXPORT frateTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS frate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/frate DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_BINARY_DIR}/include/frate/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/frate)
+install(EXPORT frateTargets NAMESPACE frate:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frate)
+configure_package_config_file(cmake/frateConfig.cmake.in ${CMAKE_BINARY_DIR}/frateConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frate)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/frateConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/frateConfig.cmake ${CMAKE_BINARY_DIR}/frateConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frate)
 
 if(FRATE_BUILD_TESTS)
   enable_testing()
@@ -63,13 +109,19 @@ if(FRATE_BUILD_TESTS)
   add_executable(frate_tests ${FRATE_TEST_SOURCES})
   target_include_directories(frate_tests PRIVATE src tests)
   target_compile_options(frate_tests PRIVATE ${FRATE_WARNINGS})
-  target_link_libraries(frate_tests PRIVATE frate_lib GTest::gtest GTest::gtest_main)
+  target_link_libraries(frate_tests PRIVATE frate_lib fmt::fmt Eigen3::Eigen GTest::gtest GTest::gtest_main)
   target_compile_definitions(frate_tests PRIVATE
     FRATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     FRATE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     FRATE_BINARY="$<TARGET_FILE:frate>")
   include(GoogleTest)
   gtest_discover_tests(frate_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # the installed package: cmake --install into a temp prefix, examples/embed built against it
+  add_test(NAME install_embed_example
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_SOURCE_DIR}
+      -DWORK=${CMAKE_BINARY_DIR}/install_embed -DCXX=${CMAKE_CXX_COMPILER}
+      -P ${CMAKE_SOURCE_DIR}/tests/install_embed.cmake)
+  set_tests_properties(install_embed_example PROPERTIES TIMEOUT 300)
   # end-to-end: the manual's printed numbers, through the command and frate-compare
   find_program(PYTHON3 python3)
   if(PYTHON3 AND EXISTS ${CMAKE_SOURCE_DIR}/../shared/tools/frate-compare)
@@ -93,7 +145,7 @@ if(FRATE_BUILD_BENCH)
     add_executable(frate_bench ${FRATE_BENCH_SOURCES})
     target_compile_options(frate_bench PRIVATE ${FRATE_WARNINGS})
     target_include_directories(frate_bench PRIVATE src)
-    target_link_libraries(frate_bench PRIVATE frate_lib benchmark::benchmark benchmark::benchmark_main)
+    target_link_libraries(frate_bench PRIVATE frate_lib fmt::fmt Eigen3::Eigen benchmark::benchmark benchmark::benchmark_main)
     target_compile_definitions(frate_bench PRIVATE FRATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()
@@ -116,15 +168,27 @@ find_package(MPI COMPONENTS CXX QUIET)
 include(CMakeDependentOption)
 cmake_dependent_option(FRATE_WITH_MPI "Spread frate sweep over MPI ranks (Open MPI)" ON "MPI_CXX_FOUND" OFF)
 if(FRATE_WITH_MPI)
-  target_link_libraries(frate_lib PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(frate_lib PRIVATE FRATE_HAVE_MPI=1)
+  # frate_mpi: the command with MPI sweeps (the gmx_mpi / lmp_mpi convention), so
+  # that plain `frate` never maps Open MPI. Its own src/sweep/mpi.cpp, compiled
+  # with MPI, defines every MPI symbol, so the library's MPI-less one is not linked.
+  add_executable(frate_mpi $<TARGET_OBJECTS:frate_app_objects> src/sweep/mpi.cpp)
+  target_include_directories(frate_mpi PRIVATE src)
+  target_compile_options(frate_mpi PRIVATE ${FRATE_WARNINGS})
+  target_compile_definitions(frate_mpi PRIVATE FRATE_HAVE_MPI=1)
+  target_link_libraries(frate_mpi PRIVATE frate_lib fmt::fmt MPI::MPI_CXX)
+  set_target_properties(frate_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  install(TARGETS frate_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  add_dependencies(frate_commands frate_mpi)
   if(FRATE_BUILD_TESTS AND MPIEXEC_EXECUTABLE)
-    # a real study under 2 ranks gives the same study.csv as one process
+    # a real study under 2 ranks (frate_mpi) gives the same study.csv as one process (frate)
     add_test(NAME sweep_mpi_2_ranks
-      COMMAND sh ${CMAKE_SOURCE_DIR}/tests/sweep/mpi_compare.sh $<TARGET_FILE:frate> ${MPIEXEC_EXECUTABLE}
+      COMMAND sh ${CMAKE_SOURCE_DIR}/tests/sweep/mpi_compare.sh $<TARGET_FILE:frate_mpi> ${MPIEXEC_EXECUTABLE}
         ${CMAKE_SOURCE_DIR}/examples/fradx1.nml ${CMAKE_SOURCE_DIR}/tests/sweep/mpi_study.toml
-        ${CMAKE_BINARY_DIR}/sweep_mpi)
+        ${CMAKE_BINARY_DIR}/sweep_mpi $<TARGET_FILE:frate>)
     set_tests_properties(sweep_mpi_2_ranks PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   endif()
 endif()
 # ---- end of the MPI block ----------------------------------------------------
+
+# ---- the Python module (issue 11; optional, on when pybind11 and NumPy are found)
+add_subdirectory(python)

@@ -3,7 +3,9 @@ BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 DEBIAN_PACKAGES = cmake g++ make pkg-config python3 libeigen3-dev libfmt-dev libcli11-dev \
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libplplot-dev \
-  plplot-driver-cairo libtomlplusplus-dev libopenmpi-dev openmpi-bin
+  plplot-driver-cairo libtomlplusplus-dev libopenmpi-dev openmpi-bin \
+  pybind11-dev python3-dev python3-numpy python3-pytest hyperfine
+# optional, used when present: python3-pandas (Result.to_pandas, sweep as_frame), python3-matplotlib (examples/python)
 DEMO_OUT ?= demo-out
 
 .PHONY: all build build-all deps test demo bench fuzz clean
@@ -26,9 +28,9 @@ CCACHE := $(shell command -v ccache 2>/dev/null)
 $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
 
-# build/frate alone
+# build/frate, frate_mpi, the picture plugin and the Python module (build/python)
 build: $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j $(JOBS) --target frate
+	cmake --build $(BUILD) -j $(JOBS) --target frate_commands
 
 # the command, the tests and the benchmarks
 build-all: $(BUILD)/CMakeCache.txt
@@ -46,6 +48,7 @@ demo: deps build
 
 bench: build-all
 	$(BUILD)/frate_bench
+	bench/startup.sh $(BUILD)
 
 fuzz:
 	cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DFRATE_BUILD_TESTS=OFF -DFRATE_BUILD_BENCH=OFF

@@ -19,6 +19,7 @@
 #include "frate/output.hpp"
 #include "frate/pictures.hpp"
 #include "frate/run.hpp"
+#include "frate/version.hpp"
 #include "sweep_command.hpp"
 
 namespace fs = std::filesystem;

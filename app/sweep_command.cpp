@@ -96,7 +96,12 @@ int cmd_sweep(const SweepArgs& a) {
   // MPI only when mpirun started us; rank 0 speaks and writes
   std::unique_ptr<frate::MpiSession> mpi;
   const int rc = guarded(true, [&]() -> int {
-    if (frate::have_mpi() && frate::mpi_launched()) mpi = std::make_unique<frate::MpiSession>();
+    if (frate::mpi_launched()) {
+      // under mpirun, the plain command would run every case on every rank
+      if (!frate::have_mpi())
+        throw frate::Error("started by mpirun, but this command has no MPI: run frate_mpi under mpirun");
+      mpi = std::make_unique<frate::MpiSession>();
+    }
     return ok;
   });
   if (rc != ok) return rc;

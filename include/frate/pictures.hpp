@@ -1,5 +1,6 @@
 #pragma once
-// Picture plots (PNG and SVG) drawn with PLplot.
+// Picture plots (PNG and SVG) drawn with PLplot, through the plugin
+// frate_plplot.so that the first picture loads (dlopen); nothing else loads PLplot.
 
 #include <string>
 #include <vector>
@@ -23,7 +24,8 @@ struct PlotSpec {
 /// not available or a file cannot be written.
 void write_plot(const PlotSpec& spec, const std::string& path_base);
 
-/// True when frate was built with PLplot.
+/// True when the PLplot plugin loads (the first call loads it; thread-safe).
+/// $FRATE_PLPLOT_PLUGIN, when set, is the one path tried.
 bool have_pictures();
 
 }  // namespace frate

@@ -1,129 +1,129 @@
-// Picture plots through PLplot's cairo drivers (pngcairo, svgcairo).
+// Picture plots: PNG and SVG through the PLplot plugin (frate_plplot.so),
+// loaded with dlopen the first time a picture is asked for. The library and
+// the frate command never link PLplot themselves, so a start maps no PLplot,
+// cairo, pango or X libraries (README, "Start-up").
 
 #include "frate/pictures.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <dlfcn.h>
+
+#include <cstdlib>
 #include <filesystem>
-#include <limits>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "frate/errors.hpp"
+#include "plugins/plplot_abi.hpp"
 
-#ifdef FRATE_HAVE_PLPLOT
-#include <plstream.h>
+#ifndef FRATE_PLUGIN_BUILD_DIR
+#define FRATE_PLUGIN_BUILD_DIR ""
+#endif
+#ifndef FRATE_PLUGIN_INSTALL_DIR
+#define FRATE_PLUGIN_INSTALL_DIR ""
 #endif
 
 namespace frate {
 
-bool have_pictures() {
-#ifdef FRATE_HAVE_PLPLOT
-  return true;
-#else
-  return false;
-#endif
-}
-
-#ifdef FRATE_HAVE_PLPLOT
 namespace {
 
-// a little padding so that curves do not sit on the frame
-void padded_range(double& lo, double& hi) {
-  if (!std::isfinite(lo) || !std::isfinite(hi)) {
-    lo = -1.0;
-    hi = 1.0;
-    return;
+struct Plugin {
+  PlplotRenderFn render = nullptr;
+  std::string error;  // why it could not be loaded
+};
+
+// where the plugin may be: $FRATE_PLPLOT_PLUGIN, beside the file that holds
+// this code (the program, or the Python module), ../lib/frate/ beside it, the
+// install folder and the build folder
+std::vector<std::filesystem::path> candidates() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> out;
+  if (const char* p = std::getenv("FRATE_PLPLOT_PLUGIN"); p && *p) {
+    out.emplace_back(p);
+    return out;
   }
-  if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) {
-    const double d = std::max(1e-6, 0.1 * std::abs(hi));
-    lo -= d;
-    hi += d;
-    return;
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&have_pictures), &info) && info.dli_fname && *info.dli_fname) {
+    std::error_code ec;
+    fs::path self = fs::canonical(fs::path(info.dli_fname), ec);
+    if (ec) self = fs::path(info.dli_fname);
+    const fs::path dir = self.parent_path();
+    out.push_back(dir / k_plplot_plugin_file);
+    out.push_back(dir / ".." / "lib" / "frate" / k_plplot_plugin_file);
   }
-  const double pad = 0.05 * (hi - lo);
-  lo -= pad;
-  hi += pad;
+  for (const char* d : {FRATE_PLUGIN_INSTALL_DIR, FRATE_PLUGIN_BUILD_DIR})
+    if (*d) out.push_back(fs::path(d) / k_plplot_plugin_file);
+  return out;
 }
 
-void render(const PlotSpec& spec, const char* device, const std::string& file) {
-  plstream pls;
-  pls.sdev(device);
-  pls.sfnam(file.c_str());
-  pls.spage(0, 0, spec.width_px, spec.height_px, 0, 0);
-  pls.scolbg(255, 255, 255);  // white page
-  pls.init();
-  pls.fontld(1);
-
-  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
-  double ymin = xmin, ymax = -xmin;
-  for (const Curve& c : spec.curves) {
-    for (double v : c.x)
-      if (std::isfinite(v)) xmin = std::min(xmin, v), xmax = std::max(xmax, v);
-    for (double v : c.y)
-      if (std::isfinite(v)) ymin = std::min(ymin, v), ymax = std::max(ymax, v);
+Plugin load() {
+  Plugin p;
+  std::string tried;
+  for (const auto& path : candidates()) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+      tried += (tried.empty() ? "" : ", ") + path.string();
+      continue;
+    }
+    void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+      const char* e = dlerror();
+      p.error = fmt::format("cannot load {}: {}", path.string(), e ? e : "unknown error");
+      return p;
+    }
+    auto abi = reinterpret_cast<PlplotAbiFn>(dlsym(h, "frate_plplot_abi"));
+    auto render = reinterpret_cast<PlplotRenderFn>(dlsym(h, "frate_plplot_render"));
+    if (!abi || !render || abi() != k_plplot_plugin_abi) {
+      p.error = fmt::format("{} is not a frate {} picture plugin (rebuild it)", path.string(),
+                            k_plplot_plugin_abi);
+      dlclose(h);
+      return p;
+    }
+    p.render = render;  // kept loaded for the life of the process
+    return p;
   }
-  if (!std::isfinite(xmin)) xmin = 0.0, xmax = 1.0;
-  padded_range(ymin, ymax);
-  if (xmax <= xmin) xmax = xmin + 1.0;
+  p.error = tried.empty() ? std::string("frate was built without PLplot")
+                          : fmt::format("no picture plugin (frate was built without PLplot, or {} is missing; "
+                                        "looked in {})",
+                                        k_plplot_plugin_file, tried);
+  return p;
+}
 
-  pls.col0(15);  // black axes on the white page
-  pls.scol0(15, 0, 0, 0);
-  pls.adv(0);
-  pls.vpor(0.10, 0.97, 0.10, 0.76);
-  pls.wind(xmin, xmax, ymin, ymax);
-  pls.col0(15);
-  pls.box("bcnstg", 0.0, 0, "bcnstvg", 0.0, 0);
-  pls.lab(spec.x_label.c_str(), spec.y_label.c_str(), "");
-  // a long title gets smaller letters rather than running off the page
-  const double title_scale = std::min(1.2, 1.2 * 56.0 / std::max<double>(56.0, spec.title.size()));
-  pls.schr(0.0, title_scale);
-  pls.mtex("t", 6.2 * 1.2 / title_scale, 0.5, 0.5, spec.title.c_str());
-  pls.schr(0.0, 1.0);
-
-  // four distinguishable colours, as the four plot symbols of the listing
-  static const int rgb[][3] = {{31, 119, 180}, {214, 39, 40}, {44, 160, 44}, {148, 103, 189},
-                               {255, 127, 14}, {140, 86, 75}};
-  const int ncol = static_cast<int>(sizeof(rgb) / sizeof(rgb[0]));
-  for (std::size_t i = 0; i < spec.curves.size(); ++i) {
-    const Curve& c = spec.curves[i];
-    const int* col = rgb[i % ncol];
-    pls.scol0(1 + static_cast<int>(i % ncol), col[0], col[1], col[2]);
-    pls.col0(1 + static_cast<int>(i % ncol));
-    pls.width(2.0);
-    const int n = static_cast<int>(std::min(c.x.size(), c.y.size()));
-    if (n > 1) pls.line(n, c.x.data(), c.y.data());
-    else if (n == 1) pls.poin(1, c.x.data(), c.y.data(), 17);
-    pls.width(1.0);
-    // legend line above the frame, one row per curve
-    const double row = 4.6 - 1.15 * static_cast<double>(i);
-    pls.mtex("t", row, 0.0, 0.0, fmt::format("  {} = {}", i + 1, c.label).c_str());
-  }
-  pls.col0(15);
+const Plugin& plugin() {
+  static const Plugin p = load();  // thread-safe, once
+  return p;
 }
 
 }  // namespace
-#endif
+
+bool have_pictures() { return plugin().render != nullptr; }
 
 void write_plot(const PlotSpec& spec, const std::string& path_base) {
-#ifdef FRATE_HAVE_PLPLOT
+  const Plugin& p = plugin();
+  if (!p.render) throw IoError(fmt::format("cannot write {}.png: {}", path_base, p.error));
   const std::filesystem::path base(path_base);
   if (base.has_parent_path()) {
     std::error_code ec;
     std::filesystem::create_directories(base.parent_path(), ec);
     if (ec) throw IoError(fmt::format("cannot create {}: {}", base.parent_path().string(), ec.message()));
   }
-  render(spec, "pngcairo", path_base + ".png");
-  render(spec, "svgcairo", path_base + ".svg");
+  // PLplot keeps global state: one picture at a time in a process
+  static std::mutex one_at_a_time;
+  const std::lock_guard<std::mutex> lock(one_at_a_time);
+  for (const auto& [device, ext] : {std::pair{"pngcairo", ".png"}, std::pair{"svgcairo", ".svg"}}) {
+    char error[512] = {0};
+    const std::string file = path_base + ext;
+    if (p.render(&spec, device, file.c_str(), error, sizeof error) != 0)
+      throw IoError(fmt::format("cannot write {}: PLplot: {}", file, error));
+  }
   for (const char* ext : {".png", ".svg"}) {
     std::error_code ec;
     if (std::filesystem::file_size(path_base + ext, ec) == 0 || ec)
       throw IoError(fmt::format("PLplot did not write {}{}", path_base, ext));
   }
-#else
-  (void)spec;
-  throw IoError(fmt::format("cannot write {}.png: frate was built without PLplot", path_base));
-#endif
 }
 
 }  // namespace frate

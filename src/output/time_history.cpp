@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "frate/output.hpp"
+#include "frate/version.hpp"
 
 namespace frate {
 

@@ -156,7 +156,9 @@ std::vector<CaseResult> MpiSession::run_cases(const std::vector<Case>& cases, co
 
 bool have_mpi() { return false; }
 
-MpiSession::MpiSession() { throw Error("frate was built without MPI (libopenmpi-dev)"); }
+MpiSession::MpiSession() {
+  throw Error("no MPI in this program: MPI sweeps are the frate_mpi command (built when libopenmpi-dev is found)");
+}
 
 MpiSession::~MpiSession() = default;
 

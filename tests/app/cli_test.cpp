@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "frate/version.hpp"
 #include "support/command.hpp"
 
 #include <array>

@@ -1,0 +1,45 @@
+#!/bin/sh
+# Start-up cost of the frate command as whole processes, beside an empty C++
+# program built by the same compiler (README, "Start-up"):
+#   empty            int main() {} with the project's flags
+#   frate --version  the command's fixed cost (dynamic loading, static init)
+#   frate run        the FRATX1 example, listing to /dev/null
+# Uses hyperfine when installed, else a loop timed with date +%s%N.
+# usage: bench/startup.sh [BUILD_DIR]   (default build; needs build/frate)
+set -eu
+BUILD=${1:-build}
+FRATE=$BUILD/frate
+DECK=examples/fradx1.nml
+[ -x "$FRATE" ] || { echo "bench/startup.sh: no $FRATE (build it first: make)" >&2; exit 1; }
+CXX=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$BUILD/CMakeCache.txt")
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+printf 'int main() { return 0; }\n' > "$WORK/empty.cpp"
+"${CXX:-c++}" -std=c++20 -O2 "$WORK/empty.cpp" -o "$WORK/empty"
+
+echo "libraries the command maps at start (ldd $FRATE):"
+ldd "$FRATE" | sed 's/^/  /'
+
+if command -v hyperfine >/dev/null 2>&1; then
+  hyperfine -N --warmup 20 --min-runs 200 \
+    -n empty "$WORK/empty" \
+    -n "frate --version" "$FRATE --version" \
+    -n "frate run fradx1" "$FRATE run $DECK" \
+    --export-markdown "$WORK/startup.md" --output=null
+  cat "$WORK/startup.md"
+else
+  N=200
+  time_ms() {  # mean wall time of N runs of "$@", ms
+    t0=$(date +%s%N)
+    i=0
+    while [ $i -lt $N ]; do "$@" >/dev/null 2>&1; i=$((i + 1)); done
+    t1=$(date +%s%N)
+    echo "scale=3; ($t1 - $t0) / $N / 1000000" | bc
+  }
+  e=$(time_ms "$WORK/empty")
+  v=$(time_ms "$FRATE" --version)
+  r=$(time_ms "$FRATE" run "$DECK")
+  printf '| program | mean, ms | ratio to empty |\n|---|---|---|\n'
+  printf '| empty | %s | 1 |\n| frate --version | %s | %s |\n| frate run fradx1 | %s | %s |\n' \
+    "$e" "$v" "$(echo "scale=2; $v / $e" | bc)" "$r" "$(echo "scale=2; $r / $e" | bc)"
+fi

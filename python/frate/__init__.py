@@ -1,0 +1,156 @@
+"""frate: freight car response analysis (FRATE 1981: FRATX1 boxcar, FRATF1 trailer on flatcar).
+
+A thin layer over the C++ library (frate._frate); it holds no model logic.
+
+    import frate
+    deck = frate.read_deck("examples/fradx1.nml")
+    deck["K(4)"] = 4.8e4                    # a variable by its FORTRAN name
+    r = frate.run(deck)                     # a frame every step; GIL released
+    roll = r.channel("3.4")                 # carbody roll, deg, per frame
+    rows = frate.sweep(deck, "examples/rock_and_roll.toml")
+
+Errors are frate.InputError (file, line, column, group, variable, problem),
+frate.ModelError, frate.NumericalError (time, dof, result) and frate.IoError,
+all subclasses of frate.Error.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from typing import Any, Dict, List, Mapping, Optional, Union
+
+from ._frate import (  # noqa: F401  (re-exported)
+    Deck,
+    Error,
+    InputError,
+    IoError,
+    ModelError,
+    NumericalError,
+    Result,
+    __version__,
+    parse_deck,
+    read_deck,
+    run,
+)
+from . import _frate
+
+__all__ = [
+    "Deck", "Result", "Error", "InputError", "ModelError", "NumericalError", "IoError",
+    "read_deck", "parse_deck", "run", "sweep", "jointed_track", "apply_jointed_track",
+    "study_toml", "__version__",
+]
+
+
+# ---------------------------------------------------------------------------
+# studies given as dicts: written as TOML text for the library's study parser,
+# so that a dict and a file go through the same validation (docs/sweep.md)
+
+def _toml_key(k: str) -> str:
+    if k and all(c.isalnum() or c in "_-" for c in k):
+        return k
+    return '"' + k.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _toml_value(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if not math.isfinite(v):
+            raise ValueError(f"study values must be finite, not {v}")
+        return repr(v)
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    if isinstance(v, Mapping):
+        return "{" + ", ".join(f"{_toml_key(str(k))} = {_toml_value(x)}" for k, x in v.items()) + "}"
+    if hasattr(v, "tolist"):  # NumPy arrays and scalars
+        return _toml_value(v.tolist())
+    raise TypeError(f"cannot write {type(v).__name__} into a study")
+
+
+def study_toml(study: Mapping[str, Any]) -> str:
+    """The TOML text of a study given as a dict (the layout of docs/sweep.md):
+    top-level keys (title, design, compat, samples, seed), tables ([set],
+    [track], [variables]) and arrays of tables ("metric": a list of dicts)."""
+    scalars, tables, arrays = [], [], []
+    for k, v in study.items():
+        if isinstance(v, Mapping):
+            tables.append((k, v))
+        elif isinstance(v, (list, tuple)) and v and all(isinstance(x, Mapping) for x in v):
+            arrays.append((k, v))
+        else:
+            scalars.append(f"{_toml_key(str(k))} = {_toml_value(v)}")
+    out = scalars[:]
+    for k, t in tables:
+        out.append(f"\n[{_toml_key(str(k))}]")
+        out.extend(f"{_toml_key(str(a))} = {_toml_value(b)}" for a, b in t.items())
+    for k, items in arrays:
+        for t in items:
+            out.append(f"\n[[{_toml_key(str(k))}]]")
+            out.extend(f"{_toml_key(str(a))} = {_toml_value(b)}" for a, b in t.items())
+    return "\n".join(out) + "\n"
+
+
+def sweep(deck: Deck, study: Union[str, os.PathLike, Mapping[str, Any]], jobs: int = 0,
+          as_frame: bool = False):
+    """Runs a study over `deck`: `study` is a TOML file path or a dict of the same
+    layout (docs/sweep.md). Cases run on `jobs` threads (0: every core) with the
+    GIL released. Returns one dict per case ("case", the varied quantities, the
+    metrics, "status", "message"; a failed case has None metrics), or a pandas
+    DataFrame when as_frame is true. Raises InputError for a bad study."""
+    if isinstance(study, Mapping):
+        rows = _frate._sweep(deck, study_toml(study), "<study dict>", int(jobs), False)
+    else:
+        rows = _frate._sweep(deck, os.fspath(study), "", int(jobs), True)
+    if as_frame:
+        import pandas as pd
+        return pd.DataFrame(rows).set_index("case")
+    return rows
+
+
+def jointed_track(speed_mph: float, rail_length_ft: float = 39.0, joints: str = "staggered",
+                  deck: Optional[Deck] = None, truck_spacing_in: Optional[float] = None) -> Dict[str, Any]:
+    """The RECSIN inputs of jointed track (as `frate track` prints them):
+    {"FQ": Hz, "PHAS": [PHAS(1)..PHAS(6)] in deg}. The truck spacing is the deck's
+    L unless truck_spacing_in is given; PHAS(2) and PHAS(5) (lateral) are the
+    deck's, or 0. Raises InputError for a speed or rail length that is not positive."""
+    if deck is None and truck_spacing_in is None:
+        raise ValueError("jointed_track needs the truck spacing: give deck= or truck_spacing_in=")
+    spacing = truck_spacing_in if truck_spacing_in is not None else deck["L"]
+    fq, phas = _frate._jointed_track(float(speed_mph), float(rail_length_ft), joints, float(spacing))
+    if deck is not None:
+        phas[1] = deck["PHAS(2)"]
+        phas[4] = deck["PHAS(5)"]
+    return {"FQ": fq, "PHAS": phas}
+
+
+def apply_jointed_track(deck: Deck, speed_mph: float, rail_length_ft: float = 39.0,
+                        joints: str = "staggered") -> Deck:
+    """Sets SINEIN=.F., RECSIN=.T., FQ, FQDOT=0, BETA=0 and PHAS(1,3,4,6) of `deck`
+    for jointed track at a speed (the deck's L), validates, and returns the deck."""
+    _frate._apply_jointed_track(deck, float(speed_mph), float(rail_length_ft), joints)
+    return deck
+
+
+# ---------------------------------------------------------------------------
+# pandas
+
+def _to_pandas(self: Result, channels: bool = False):
+    """A DataFrame indexed by time (s): the state, rates ("<name>_rate"), forces and
+    inputs columns; with channels=True, every channel of the program by key instead."""
+    import pandas as pd
+    import numpy as np
+    if channels:
+        data = {c["key"]: self.channel(c["key"]) for c in self.channels()}
+        return pd.DataFrame(data, index=pd.Index(self.t, name="t"))
+    blocks = [self.state, self.rates, self.forces, self.inputs]
+    names = (self.state_names + [n + "_rate" for n in self.state_names]
+             + self.force_names + self.input_names)
+    return pd.DataFrame(np.hstack(blocks), columns=names, index=pd.Index(self.t, name="t"))
+
+
+Result.to_pandas = _to_pandas
