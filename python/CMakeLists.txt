@@ -18,7 +18,8 @@ endif()
 message(STATUS "frate Python module: built for ${Python3_EXECUTABLE} (${Python3_VERSION})")
 
 set(FRATE_PY_DIR ${CMAKE_BINARY_DIR}/python/frate)
-pybind11_add_module(frate_python MODULE src/frate_module.cpp)
+# NO_EXTRAS: no LTO (its lto-wrapper notes are not warning-clean) and no strip
+pybind11_add_module(frate_python MODULE NO_EXTRAS src/frate_module.cpp)
 set_target_properties(frate_python PROPERTIES OUTPUT_NAME _frate LIBRARY_OUTPUT_DIRECTORY ${FRATE_PY_DIR})
 target_compile_options(frate_python PRIVATE ${FRATE_WARNINGS})
 target_link_libraries(frate_python PRIVATE frate_lib)

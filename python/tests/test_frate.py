@@ -67,10 +67,11 @@ class Decks(unittest.TestCase):
     def test_set_changes_the_value_and_copy_is_independent(self):
         deck = frate.read_deck(FRADX1)
         other = deck.copy()
-        deck["K(4)"] = 4.8e4
-        self.assertEqual(deck["K(4)"], 4.8e4)
-        self.assertNotEqual(other["K(4)"], 4.8e4)
-        self.assertEqual(copy.deepcopy(deck)["K(4)"], 4.8e4)
+        self.assertEqual(deck["K(4)"], 4.8e4)  # the deck's value
+        deck["K(4)"] = 5.2e4
+        self.assertEqual(deck["K(4)"], 5.2e4)
+        self.assertEqual(other["K(4)"], 4.8e4)
+        self.assertEqual(copy.deepcopy(deck)["K(4)"], 5.2e4)
 
     def test_unknown_variable_is_an_input_error_with_a_suggestion(self):
         deck = frate.read_deck(FRADX1)
@@ -245,7 +246,8 @@ class Sweeps(unittest.TestCase):
 
     def test_bad_study_is_an_input_error(self):
         deck = frate.read_deck(FRADX1)
-        bad = dict(STUDY_DICT, variables={"NOSUCH": [1.0, 2.0]})
+        bad = {k: v for k, v in STUDY_DICT.items() if k != "track"}
+        bad["variables"] = {"NOSUCH": [1.0, 2.0]}
         with self.assertRaises(frate.InputError) as cm:
             frate.sweep(deck, bad)
         self.assertIn("NOSUCH", str(cm.exception))
@@ -294,7 +296,9 @@ class Gil(unittest.TestCase):
 
     def test_sweep_releases_the_gil(self):
         deck = frate.read_deck(FRADX1)
-        during, elapsed = self.progress_during(lambda: frate.sweep(deck, STUDY_DICT, jobs=1))
+        study = dict(STUDY_DICT, set={"STARTM": 99.0, "STOPTM": 100.0, "DEBUG": False})  # 5 runs of 20000 steps
+        during, elapsed = self.progress_during(lambda: frate.sweep(deck, study, jobs=1))
+        self.assertGreater(elapsed, 0.02)
         self.assertGreater(during, 3, "the counter thread was stopped for %.3f s" % elapsed)
 
 
