@@ -54,7 +54,7 @@ target_link_libraries(frate_lib
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt $<BUILD_INTERFACE:Eigen3::Eigen> ${CMAKE_DL_LIBS})
 target_compile_definitions(frate_lib PRIVATE
-  FRATE_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  FRATE_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}" FRATE_PLUGIN_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
   FRATE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/frate")
 if(TOMLPP_INCLUDE_DIR)
   target_include_directories(frate_lib SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR})
@@ -119,7 +119,7 @@ if(FRATE_BUILD_TESTS)
   # the installed package: cmake --install into a temp prefix, examples/embed built against it
   add_test(NAME install_embed_example
     COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_SOURCE_DIR}
-      -DWORK=${CMAKE_BINARY_DIR}/install_embed -DCXX=${CMAKE_CXX_COMPILER}
+      -DWORK=${CMAKE_BINARY_DIR}/install_embed -DCXX=${CMAKE_CXX_COMPILER} -DPYTHON=/usr/bin/python3
       -P ${CMAKE_SOURCE_DIR}/tests/install_embed.cmake)
   set_tests_properties(install_embed_example PROPERTIES TIMEOUT 300)
   # end-to-end: the manual's printed numbers, through the command and frate-compare

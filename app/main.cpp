@@ -120,6 +120,8 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
     std::vector<std::string> pics;
     if (frate::have_pictures() && !th.t.empty())
       pics = frate::write_group_pictures(input, th, (fs::path(out_dir) / "plots").string());
+    else if (!th.t.empty() && !quiet)
+      std::cerr << "frate: no plots/: " << frate::pictures_unavailable_reason() << '\n';
     if (!quiet) {
       std::cout << fmt::format("wrote {}/listing.txt, timehistory.csv ({} rows, {} channels), summary.json",
                                out_dir, th.t.size(), th.series.size());

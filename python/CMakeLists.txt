@@ -35,7 +35,13 @@ foreach(f IN LISTS FRATE_PY_FILES)
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/${f} ${CMAKE_BINARY_DIR}/python/${f})
 endforeach()
 
-set(FRATE_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
+# Debian's python3 reads /usr/lib/python3/dist-packages and /usr/local/lib/python3.X/dist-packages
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(frate_py_default "lib/python3/dist-packages")
+else()
+  set(frate_py_default "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages")
+endif()
+set(FRATE_PYTHON_INSTALL_DIR "${frate_py_default}" CACHE STRING
   "where cmake --install puts the frate Python package (relative to the prefix)")
 install(TARGETS frate_python LIBRARY DESTINATION ${FRATE_PYTHON_INSTALL_DIR}/frate)
 foreach(f IN LISTS FRATE_PY_FILES)

@@ -30,3 +30,31 @@ message(STATUS "embed_frate: ${out}${err}")
 if(NOT rc EQUAL 0 OR NOT out MATCHES "^frate [0-9.]+: peak carbody roll 1\\.43[0-9]* deg at t = ")
   message(FATAL_ERROR "embed_frate printed an unexpected line (rc ${rc})")
 endif()
+
+# the installed command finds the installed picture plugin (bin/../LIBDIR/frate)
+if(EXISTS ${BUILD}/frate_plplot.so)
+  execute_process(COMMAND ${WORK}/prefix/bin/frate run ${SOURCE}/examples/fradx1.nml --out ${WORK}/run --quiet
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  file(GLOB pngs ${WORK}/run/plots/*.png)
+  list(LENGTH pngs n)
+  if(NOT rc EQUAL 0 OR n EQUAL 0)
+    message(FATAL_ERROR "the installed frate wrote no plots (rc ${rc}): ${out}${err}")
+  endif()
+  message(STATUS "installed frate: ${n} PNG plots through the installed plugin")
+endif()
+
+# the installed Python package imports and runs from the prefix alone
+file(GLOB_RECURSE pyinit ${WORK}/prefix/*/frate/__init__.py)
+if(pyinit AND PYTHON)
+  list(GET pyinit 0 first)
+  get_filename_component(pkg ${first} DIRECTORY)
+  get_filename_component(site ${pkg} DIRECTORY)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${site} ${PYTHON} -c
+    "import frate, sys; r = frate.run(frate.read_deck(sys.argv[1])); print(frate.__file__, len(r))"
+    ${SOURCE}/examples/fradx1.nml
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "^${site}/frate/__init__.py 1901")
+    message(FATAL_ERROR "the installed Python package did not import from ${site} (rc ${rc}): ${out}${err}")
+  endif()
+  message(STATUS "installed Python package: ${out}")
+endif()

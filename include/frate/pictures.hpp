@@ -28,4 +28,8 @@ void write_plot(const PlotSpec& spec, const std::string& path_base);
 /// $FRATE_PLPLOT_PLUGIN, when set, is the one path tried.
 bool have_pictures();
 
+/// Why have_pictures() is false (which files were tried, or the dlopen error);
+/// empty when it is true.
+std::string pictures_unavailable_reason();
+
 }  // namespace frate

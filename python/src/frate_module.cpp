@@ -12,7 +12,12 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <future>
 #include <memory>
+#include <thread>
 #include <optional>
 #include <string>
 #include <vector>
@@ -221,15 +226,41 @@ Result do_run(const Deck& deck, const py::object& compat, long every) {
   if (every < 1) throw py::value_error("every must be at least 1 (a frame every N integration steps)");
   const frate::Fidelity fid = fidelity_arg(compat);
   auto r = std::make_shared<Run>();
+  r->profile = frate::compat_profile(fid, deck.input.program);
+  r->model = frate::build_model(deck.input, r->profile);
+  frate::RunOptions options = frate::default_run_options(deck.input);
+  options.print_every_steps = static_cast<int>(every);
+  // the run on a worker thread; this (Python's) thread, without the GIL, waits
+  // and looks for Ctrl-C every 50 ms, which stops the run through RunOptions::cancel
+  std::atomic<bool> cancel{false};
+  options.cancel = &cancel;
+  std::exception_ptr failed;
+  bool interrupted = false;
   {
     py::gil_scoped_release nogil;
-    r->profile = frate::compat_profile(fid, deck.input.program);
-    r->model = frate::build_model(deck.input, r->profile);
-    frate::RunOptions options = frate::default_run_options(deck.input);
-    options.print_every_steps = static_cast<int>(every);
-    r->results = frate::run(r->model, options);
-    r->pack();
+    std::promise<void> finished;
+    std::future<void> done = finished.get_future();
+    std::thread worker([&] {
+      try {
+        r->results = frate::run(r->model, options);
+        r->pack();
+      } catch (...) {
+        failed = std::current_exception();
+      }
+      finished.set_value();
+    });
+    while (done.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) {
+        cancel = true;
+        interrupted = true;
+        break;
+      }
+    }
+    worker.join();
   }
+  if (interrupted) throw py::error_already_set();  // KeyboardInterrupt (or the signal handler's exception)
+  if (failed) std::rethrow_exception(failed);
   Result res{r};
   if (r->results.failure) {
     const frate::Failure& f = *r->results.failure;

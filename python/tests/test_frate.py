@@ -294,6 +294,19 @@ class Gil(unittest.TestCase):
         self.assertGreater(elapsed, 0.02)
         self.assertGreater(during, 3, "the counter thread was stopped for %.3f s" % elapsed)
 
+    def test_ctrl_c_stops_a_run(self):
+        import _thread
+        deck = frate.read_deck(FRADX1)
+        deck.update({"STOPTM": 100000.0, "DEBUG": 0})  # 2e7 steps: about a minute uninterrupted
+        timer = threading.Timer(0.2, _thread.interrupt_main)
+        timer.start()
+        t0 = time.perf_counter()
+        with self.assertRaises(KeyboardInterrupt):
+            frate.run(deck, every=1000000)
+        timer.join()
+        # stopped at a step through RunOptions::cancel, not at the end of the run
+        self.assertLess(time.perf_counter() - t0, 20.0)
+
     def test_sweep_releases_the_gil(self):
         deck = frate.read_deck(FRADX1)
         study = dict(STUDY_DICT, set={"STARTM": 99.0, "STOPTM": 100.0, "DEBUG": False})  # 5 runs of 20000 steps

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -21,6 +22,9 @@
 
 #ifndef FRATE_PLUGIN_BUILD_DIR
 #define FRATE_PLUGIN_BUILD_DIR ""
+#endif
+#ifndef FRATE_PLUGIN_LIBDIR
+#define FRATE_PLUGIN_LIBDIR "lib"
 #endif
 #ifndef FRATE_PLUGIN_INSTALL_DIR
 #define FRATE_PLUGIN_INSTALL_DIR ""
@@ -35,9 +39,12 @@ struct Plugin {
   std::string error;  // why it could not be loaded
 };
 
-// where the plugin may be: $FRATE_PLPLOT_PLUGIN, beside the file that holds
-// this code (the program, or the Python module), ../lib/frate/ beside it, the
-// install folder and the build folder
+// where the plugin may be: $FRATE_PLPLOT_PLUGIN alone when set; else beside
+// the file that holds this code (the program, or the Python module) and in
+// LIBDIR/frate/ of it and of its parents up to 4 levels (bin/../lib/frate for
+// an installed command, lib/python3/dist-packages/frate/../../../frate for the
+// installed Python module, build/ for the module in build/python/frate); then
+// the install and build folders this library was configured with
 std::vector<std::filesystem::path> candidates() {
   namespace fs = std::filesystem;
   std::vector<fs::path> out;
@@ -50,9 +57,13 @@ std::vector<std::filesystem::path> candidates() {
     std::error_code ec;
     fs::path self = fs::canonical(fs::path(info.dli_fname), ec);
     if (ec) self = fs::path(info.dli_fname);
-    const fs::path dir = self.parent_path();
-    out.push_back(dir / k_plplot_plugin_file);
-    out.push_back(dir / ".." / "lib" / "frate" / k_plplot_plugin_file);
+    fs::path dir = self.parent_path();
+    for (int up = 0; up <= 4 && !dir.empty(); ++up, dir = dir.parent_path()) {
+      out.push_back(dir / k_plplot_plugin_file);
+      out.push_back(dir / FRATE_PLUGIN_LIBDIR / "frate" / k_plplot_plugin_file);
+      if (std::string_view(FRATE_PLUGIN_LIBDIR) != "lib") out.push_back(dir / "lib" / "frate" / k_plplot_plugin_file);
+      if (dir == dir.root_path()) break;
+    }
   }
   for (const char* d : {FRATE_PLUGIN_INSTALL_DIR, FRATE_PLUGIN_BUILD_DIR})
     if (*d) out.push_back(fs::path(d) / k_plplot_plugin_file);
@@ -61,13 +72,10 @@ std::vector<std::filesystem::path> candidates() {
 
 Plugin load() {
   Plugin p;
-  std::string tried;
-  for (const auto& path : candidates()) {
+  const auto paths = candidates();
+  for (const auto& path : paths) {
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) {
-      tried += (tried.empty() ? "" : ", ") + path.string();
-      continue;
-    }
+    if (!std::filesystem::exists(path, ec)) continue;
     void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!h) {
       const char* e = dlerror();
@@ -77,7 +85,7 @@ Plugin load() {
     auto abi = reinterpret_cast<PlplotAbiFn>(dlsym(h, "frate_plplot_abi"));
     auto render = reinterpret_cast<PlplotRenderFn>(dlsym(h, "frate_plplot_render"));
     if (!abi || !render || abi() != k_plplot_plugin_abi) {
-      p.error = fmt::format("{} is not a frate {} picture plugin (rebuild it)", path.string(),
+      p.error = fmt::format("{} is not a frate picture plugin of interface {} (rebuild it)", path.string(),
                             k_plplot_plugin_abi);
       dlclose(h);
       return p;
@@ -85,10 +93,13 @@ Plugin load() {
     p.render = render;  // kept loaded for the life of the process
     return p;
   }
-  p.error = tried.empty() ? std::string("frate was built without PLplot")
-                          : fmt::format("no picture plugin (frate was built without PLplot, or {} is missing; "
-                                        "looked in {})",
-                                        k_plplot_plugin_file, tried);
+  if (const char* env = std::getenv("FRATE_PLPLOT_PLUGIN"); env && *env)
+    p.error = fmt::format("FRATE_PLPLOT_PLUGIN names {}, which does not exist", env);
+  else
+    p.error = fmt::format("no {} (frate was built without PLplot, or the plugin is not installed); "
+                          "looked beside {} and in {} other places; set FRATE_PLPLOT_PLUGIN to its path",
+                          k_plplot_plugin_file, paths.empty() ? std::string("?") : paths.front().parent_path().string(),
+                          paths.empty() ? 0 : paths.size() - 1);
   return p;
 }
 
@@ -100,6 +111,8 @@ const Plugin& plugin() {
 }  // namespace
 
 bool have_pictures() { return plugin().render != nullptr; }
+
+std::string pictures_unavailable_reason() { return plugin().render ? std::string() : plugin().error; }
 
 void write_plot(const PlotSpec& spec, const std::string& path_base) {
   const Plugin& p = plugin();
