@@ -44,7 +44,8 @@ if(EXISTS ${BUILD}/frate_plplot.so)
 endif()
 
 # the installed Python package imports and runs from the prefix alone
-file(GLOB_RECURSE pyinit ${WORK}/prefix/*/frate/__init__.py)
+file(GLOB_RECURSE pyinit ${WORK}/prefix/__init__.py)
+list(FILTER pyinit INCLUDE REGEX "/frate/__init__\\.py$")
 if(pyinit AND PYTHON)
   list(GET pyinit 0 first)
   get_filename_component(pkg ${first} DIRECTORY)
