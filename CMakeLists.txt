@@ -37,8 +37,9 @@ configure_file(include/frate/version.hpp.in ${CMAKE_BINARY_DIR}/include/frate/ve
 
 # the library: one folder per pipeline stage. Static, position-independent (so
 # that shared objects such as the Python module can link it), installed as
-# frate::frate. Public headers use nlohmann::json only; fmt and the MPI-less
-# sweep code are private; Eigen and toml++ are header-only and private.
+# frate::frate. Public headers use nlohmann::json only; fmt, Eigen and toml++
+# are private and used header-only (nothing of theirs to link or load); MPI and
+# PLplot are not in the library (frate_mpi, frate_plplot.so).
 file(GLOB_RECURSE FRATE_LIB_SOURCES CONFIGURE_DEPENDS
   src/namelist/*.cpp src/input/*.cpp src/model/*.cpp src/elements/*.cpp
   src/engine/*.cpp src/output/*.cpp src/sweep/*.cpp src/core/*.cpp)
@@ -52,7 +53,7 @@ target_include_directories(frate_lib
 target_compile_options(frate_lib PRIVATE ${FRATE_WARNINGS})
 target_link_libraries(frate_lib
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt $<BUILD_INTERFACE:Eigen3::Eigen> ${CMAKE_DL_LIBS})
+  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> $<BUILD_INTERFACE:Eigen3::Eigen> ${CMAKE_DL_LIBS})
 target_compile_definitions(frate_lib PRIVATE
   FRATE_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}" FRATE_PLUGIN_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
   FRATE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/frate")
@@ -68,7 +69,7 @@ if(PLPLOT_FOUND)
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
   target_include_directories(frate_plplot PRIVATE include src)
   target_compile_options(frate_plplot PRIVATE ${FRATE_WARNINGS})
-  target_link_libraries(frate_plplot PRIVATE PkgConfig::PLPLOT fmt::fmt)
+  target_link_libraries(frate_plplot PRIVATE PkgConfig::PLPLOT fmt::fmt-header-only)
   install(TARGETS frate_plplot LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/frate)
 endif()
 
@@ -76,9 +77,17 @@ endif()
 file(GLOB FRATE_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_library(frate_app_objects OBJECT ${FRATE_APP_SOURCES})
 target_compile_options(frate_app_objects PRIVATE ${FRATE_WARNINGS})
-target_link_libraries(frate_app_objects PRIVATE frate_lib fmt::fmt CLI11::CLI11)
+target_link_libraries(frate_app_objects PRIVATE frate_lib fmt::fmt-header-only CLI11::CLI11)
 add_executable(frate $<TARGET_OBJECTS:frate_app_objects>)
-target_link_libraries(frate PRIVATE frate_lib fmt::fmt)
+target_link_libraries(frate PRIVATE frate_lib fmt::fmt-header-only)
+# a fast start (README, "Start-up"): the C++ runtime linked in, so that a start maps libc
+# and libm only (the picture plugin, loaded later, brings its own libstdc++.so behind a C
+# interface), and a position-dependent executable, which has no relative relocations to
+# apply at start (the command then gets no address randomisation of its own code)
+option(FRATE_FAST_START "Link libstdc++/libgcc statically and without PIE into the frate command" ON)
+if(FRATE_FAST_START AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_link_options(frate PRIVATE -static-libstdc++ -static-libgcc -no-pie)
+endif()
 set_target_properties(frate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 if(TARGET frate_plplot)
   add_dependencies(frate frate_plplot)
@@ -109,7 +118,7 @@ if(FRATE_BUILD_TESTS)
   add_executable(frate_tests ${FRATE_TEST_SOURCES})
   target_include_directories(frate_tests PRIVATE src tests)
   target_compile_options(frate_tests PRIVATE ${FRATE_WARNINGS})
-  target_link_libraries(frate_tests PRIVATE frate_lib fmt::fmt Eigen3::Eigen GTest::gtest GTest::gtest_main)
+  target_link_libraries(frate_tests PRIVATE frate_lib fmt::fmt-header-only Eigen3::Eigen GTest::gtest GTest::gtest_main)
   target_compile_definitions(frate_tests PRIVATE
     FRATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     FRATE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
@@ -145,7 +154,7 @@ if(FRATE_BUILD_BENCH)
     add_executable(frate_bench ${FRATE_BENCH_SOURCES})
     target_compile_options(frate_bench PRIVATE ${FRATE_WARNINGS})
     target_include_directories(frate_bench PRIVATE src)
-    target_link_libraries(frate_bench PRIVATE frate_lib fmt::fmt Eigen3::Eigen benchmark::benchmark benchmark::benchmark_main)
+    target_link_libraries(frate_bench PRIVATE frate_lib fmt::fmt-header-only Eigen3::Eigen benchmark::benchmark benchmark::benchmark_main)
     target_compile_definitions(frate_bench PRIVATE FRATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()
@@ -175,7 +184,7 @@ if(FRATE_WITH_MPI)
   target_include_directories(frate_mpi PRIVATE src)
   target_compile_options(frate_mpi PRIVATE ${FRATE_WARNINGS})
   target_compile_definitions(frate_mpi PRIVATE FRATE_HAVE_MPI=1)
-  target_link_libraries(frate_mpi PRIVATE frate_lib fmt::fmt MPI::MPI_CXX)
+  target_link_libraries(frate_mpi PRIVATE frate_lib fmt::fmt-header-only MPI::MPI_CXX)
   set_target_properties(frate_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   install(TARGETS frate_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   add_dependencies(frate_commands frate_mpi)
