@@ -11,6 +11,7 @@
 #include <frate/input.hpp>
 #include <frate/model.hpp>
 #include <frate/run.hpp>
+#include <frate/run_options.hpp>
 #include <frate/version.hpp>
 
 int main(int argc, char** argv) {
@@ -21,10 +22,10 @@ int main(int argc, char** argv) {
   try {
     const frate::Input input = frate::parse_input(text.str(), argv[1]);
     const frate::Model model = frate::build_model(input, frate::compat_profile(frate::Fidelity::documented, input.program));
-    const frate::Results results = frate::run(model, frate::default_run_options(input));
+    const frate::Results results = frate::run(model, frate::run_options(input));
     const frate::Channel* roll = frate::find_channel(input.program, "3.4");  // ROLL RESPONSE, CARBODY CG, deg
     double peak = 0.0, t_peak = 0.0;
-    for (const frate::Frame& f : results.history)
+    for (const frate::FrameView f : results.history)  // the print schedule
       if (const double v = std::abs(roll->value(model, f)); v > peak) peak = v, t_peak = f.t;
     std::cout << "frate " << frate::version << ": peak carbody roll " << peak << " deg at t = " << t_peak << " s\n";
   } catch (const frate::Error& e) {

@@ -140,16 +140,16 @@ def apply_jointed_track(deck: Deck, speed_mph: float, rail_length_ft: float = 39
 # pandas
 
 def _to_pandas(self: Result, channels: bool = False):
-    """A DataFrame indexed by time (s): the state, rates ("<name>_rate"), forces and
-    inputs columns; with channels=True, every channel of the program by key instead."""
+    """A DataFrame indexed by time (s): the state, rates, forces and inputs columns
+    (state_names, rate_names, force_names, input_names); with channels=True, every
+    channel of the program by key instead."""
     import pandas as pd
     import numpy as np
     if channels:
         data = {c["key"]: self.channel(c["key"]) for c in self.channels()}
         return pd.DataFrame(data, index=pd.Index(self.t, name="t"))
     blocks = [self.state, self.rates, self.forces, self.inputs]
-    names = (self.state_names + [n + "_rate" for n in self.state_names]
-             + self.force_names + self.input_names)
+    names = self.state_names + self.rate_names + self.force_names + self.input_names
     return pd.DataFrame(np.hstack(blocks), columns=names, index=pd.Index(self.t, name="t"))
 
 

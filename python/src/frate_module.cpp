@@ -31,6 +31,7 @@
 #include "frate/output.hpp"
 #include "frate/results.hpp"
 #include "frate/run.hpp"
+#include "frate/run_options.hpp"
 #include "frate/sweep.hpp"
 #include "frate/track.hpp"
 #include "frate/variables.hpp"
@@ -123,36 +124,12 @@ void deck_update(Deck& d, const py::dict& values) {
 // ---------------------------------------------------------------------------
 // results
 
-/// A finished run with its stored frames packed into row-major blocks
-/// (frames x columns), which the NumPy arrays view.
+/// A finished run. Results::history holds the stored frames as contiguous
+/// row-major blocks (frames x columns), which the NumPy arrays view.
 struct Run {
   frate::Model model;
   frate::CompatProfile profile;
   frate::Results results;
-  std::vector<double> t, state, rates, forces, inputs;  // (n) (n x n_state) (n x n_state) (n x n_force) (n x 12)
-  std::size_t n = 0, n_state = 0, n_force = 0;
-
-  // packs Results::history (one pass after the run, outside the integration loop)
-  void pack() {
-    const auto& h = results.history;
-    n = h.size();
-    n_state = static_cast<std::size_t>(model.n_state());
-    n_force = h.empty() ? static_cast<std::size_t>(model.n_force) : h.front().force.size();
-    t.resize(n);
-    state.assign(n * n_state, 0.0);
-    rates.assign(n * n_state, 0.0);
-    forces.assign(n * n_force, 0.0);
-    inputs.assign(n * 12, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const frate::Frame& f = h[i];
-      t[i] = f.t;
-      std::copy_n(f.y.begin(), std::min(n_state, f.y.size()), state.begin() + i * n_state);
-      std::copy_n(f.ydot.begin(), std::min(n_state, f.ydot.size()), rates.begin() + i * n_state);
-      std::copy_n(f.force.begin(), std::min(n_force, f.force.size()), forces.begin() + i * n_force);
-      std::copy_n(f.zi.begin(), std::min<std::size_t>(6, f.zi.size()), inputs.begin() + i * 12);
-      std::copy_n(f.zid.begin(), std::min<std::size_t>(6, f.zid.size()), inputs.begin() + i * 12 + 6);
-    }
-  }
 };
 
 /// The Python Result: shares the Run with every array it hands out.
@@ -161,31 +138,17 @@ struct Result {
 };
 
 py::array view(const py::object& owner, const std::vector<double>& data, std::size_t rows, std::size_t cols) {
+  // an empty block may have no storage; NumPy still wants a pointer
+  static const double none = 0.0;
+  const double* ptr = data.empty() ? &none : data.data();
   py::array a;
   if (cols == 0)
-    a = py::array(py::dtype::of<double>(), {rows}, {sizeof(double)}, data.data(), owner);
+    a = py::array(py::dtype::of<double>(), {rows}, {sizeof(double)}, ptr, owner);
   else
-    a = py::array(py::dtype::of<double>(), {rows, cols}, {cols * sizeof(double), sizeof(double)}, data.data(),
-                  owner);
+    a = py::array(py::dtype::of<double>(), {rows, cols}, {cols * sizeof(double), sizeof(double)}, ptr, owner);
   // read-only: the arrays are the result, not a scratch space
-  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  a.attr("setflags")(py::arg("write") = false);
   return a;
-}
-
-std::vector<std::string> state_names(const frate::Model& m) {
-  std::vector<std::string> out;
-  for (const std::string& d : m.dof_names) {
-    out.push_back(d + "_dot");  // y[2k]: velocity
-    out.push_back(d);           // y[2k+1]: displacement
-  }
-  return out;
-}
-
-std::vector<std::string> input_names() {
-  std::vector<std::string> out;
-  for (int i = 1; i <= 6; ++i) out.push_back("ZI" + std::to_string(i));
-  for (int i = 1; i <= 6; ++i) out.push_back("ZID" + std::to_string(i));
-  return out;
 }
 
 py::dict channel_dict(const frate::Channel& c) {
@@ -212,7 +175,7 @@ py::array channel_values(const Run& r, const std::string& name) {
   py::array_t<double> out(static_cast<py::ssize_t>(r.results.history.size()));
   auto w = out.mutable_unchecked<1>();
   for (std::size_t i = 0; i < r.results.history.size(); ++i)
-    w(static_cast<py::ssize_t>(i)) = c.value(r.model, r.results.history[i]);
+    w(static_cast<py::ssize_t>(i)) = c.value(r.model, r.results.history[i]);  // a FrameView
   return out;
 }
 
@@ -228,8 +191,13 @@ Result do_run(const Deck& deck, const py::object& compat, long every) {
   auto r = std::make_shared<Run>();
   r->profile = frate::compat_profile(fid, deck.input.program);
   r->model = frate::build_model(deck.input, r->profile);
-  frate::RunOptions options = frate::default_run_options(deck.input);
+  frate::RunOptions options = frate::run_options(deck.input);  // the deck's schedule, checked
   options.print_every_steps = static_cast<int>(every);
+  const frate::StoredFrames n = frate::stored_frames(r->model.n_steps, r->model.deltat, options);
+  if (n.history + n.debug > frate::max_stored_frames)
+    throw py::value_error("run(every=" + std::to_string(every) + ") would store " +
+                          std::to_string(n.history + n.debug) + " frames, more than the " +
+                          std::to_string(frate::max_stored_frames) + " frate keeps in memory; raise every");
   // the run on a worker thread; this (Python's) thread, without the GIL, waits
   // and looks for Ctrl-C every 50 ms, which stops the run through RunOptions::cancel
   std::atomic<bool> cancel{false};
@@ -243,7 +211,6 @@ Result do_run(const Deck& deck, const py::object& compat, long every) {
     std::thread worker([&] {
       try {
         r->results = frate::run(r->model, options);
-        r->pack();
       } catch (...) {
         failed = std::current_exception();
       }
@@ -376,34 +343,33 @@ PYBIND11_MODULE(_frate, m) {
   // results
   py::class_<Result>(m, "Result", "A finished run. Arrays are read-only views of the result's memory.")
       .def_property_readonly("t", [](py::object self) {
-        const Run& r = *self.cast<const Result&>().run;
-        return view(self, r.t, r.n, 0);
+        const frate::FrameBlock& h = self.cast<const Result&>().run->results.history;
+        return view(self, h.t(), h.size(), 0);
       }, "time of each stored frame, s (n)")
       .def_property_readonly("state", [](py::object self) {
-        const Run& r = *self.cast<const Result&>().run;
-        return view(self, r.state, r.n, r.n_state);
+        const frate::FrameBlock& h = self.cast<const Result&>().run->results.history;
+        return view(self, h.state(), h.size(), static_cast<std::size_t>(h.n_state()));
       }, "state per frame (n x n_state): per DOF k, column 2k velocity, 2k+1 displacement (in, rad)")
       .def_property_readonly("rates", [](py::object self) {
-        const Run& r = *self.cast<const Result&>().run;
-        return view(self, r.rates, r.n, r.n_state);
+        const frate::FrameBlock& h = self.cast<const Result&>().run->results.history;
+        return view(self, h.rates(), h.size(), static_cast<std::size_t>(h.n_state()));
       }, "d(state)/dt per frame (n x n_state)")
       .def_property_readonly("forces", [](py::object self) {
-        const Run& r = *self.cast<const Result&>().run;
-        return view(self, r.forces, r.n, r.n_force);
+        const frate::FrameBlock& h = self.cast<const Result&>().run->results.history;
+        return view(self, h.forces(), h.size(), static_cast<std::size_t>(h.n_force()));
       }, "F(1..n_springs) then the lading forces, lb or in.lb (n x n_force)")
       .def_property_readonly("inputs", [](py::object self) {
-        const Run& r = *self.cast<const Result&>().run;
-        return view(self, r.inputs, r.n, 12);
-      }, "rail inputs ZI(1..6), in, then their rates ZID(1..6), in/s (n x 12)")
+        const frate::FrameBlock& h = self.cast<const Result&>().run->results.history;
+        return view(self, h.inputs(), h.size(), frate::FrameBlock::n_inputs);
+      }, "rail inputs ZI(1..6), in, then their rates ZI'(1..6), in/s (n x 12)")
       .def_property_readonly("program", [](const Result& r) { return std::string(frate::program_name(r.run->model.program)); })
       .def_property_readonly("dof_names", [](const Result& r) { return r.run->model.dof_names; })
-      .def_property_readonly("state_names", [](const Result& r) { return state_names(r.run->model); })
-      .def_property_readonly("force_names", [](const Result& r) {
-        std::vector<std::string> names = r.run->model.force_names;
-        names.resize(r.run->n_force);
-        return names;
-      })
-      .def_property_readonly("input_names", [](const Result&) { return input_names(); })
+      .def_property_readonly("state_names", [](const Result& r) { return r.run->results.state_names; },
+                             "the state columns: \"X1'\" (velocity), \"X1\" (displacement), ...")
+      .def_property_readonly("rate_names", [](const Result& r) { return r.run->results.rate_names; })
+      .def_property_readonly("force_names", [](const Result& r) { return r.run->results.force_names; })
+      .def_property_readonly("input_names", [](const Result& r) { return r.run->results.input_names; },
+                             "\"ZI(1)\"..\"ZI(6)\", \"ZI'(1)\"..\"ZI'(6)\"")
       .def_property_readonly("steps", [](const Result& r) { return r.run->results.steps; })
       .def_property_readonly("separations", [](const Result& r) {
         py::list out;
@@ -427,7 +393,7 @@ PYBIND11_MODULE(_frate, m) {
            py::arg("name"))
       .def("summary", [](const Result& r) { return summary(*r.run); },
            "The command's summary.json as a dict (selected IPLOT groups).")
-      .def("__len__", [](const Result& r) { return r.run->n; });
+      .def("__len__", [](const Result& r) { return r.run->results.history.size(); });
 
   m.def("run", &do_run, py::arg("deck"), py::arg("compat") = py::none(), py::arg("every") = 1,
         "Runs a deck: static equilibrium, then RK4 to STOPTM, a frame every `every` steps from STARTM.\n"
