@@ -4,7 +4,8 @@ JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 DEBIAN_PACKAGES = cmake g++ make pkg-config python3 libeigen3-dev libfmt-dev libcli11-dev \
   nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libplplot-dev \
   plplot-driver-cairo libtomlplusplus-dev libopenmpi-dev openmpi-bin libfftw3-dev libboost-dev \
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev pybind11-dev python3-dev python3-numpy python3-pytest hyperfine
+# optional, used when present: python3-pandas (Result.to_pandas, sweep as_frame), python3-matplotlib (examples/python)
 DEMO_OUT ?= demo-out
 
 .PHONY: all build build-all deps test test-fast check-sanitize fuzz-build fuzz-smoke demo bench fuzz clean
@@ -29,9 +30,9 @@ $(BUILD)/CMakeCache.txt:
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE)) \
 	  || { rm -f $(BUILD)/CMakeCache.txt; exit 1; }
 
-# build/frate alone
+# build/frate, frate_mpi, the picture plugin and the Python module (build/python)
 build: $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j $(JOBS) --target frate
+	cmake --build $(BUILD) -j $(JOBS) --target frate_commands
 
 # the command, the tests and the benchmarks
 build-all: $(BUILD)/CMakeCache.txt
@@ -95,6 +96,7 @@ demo: deps build
 
 bench: build-all
 	$(BUILD)/frate_bench
+	bench/startup.sh $(BUILD)
 
 # a long campaign: FUZZ_S seconds per target (docs/reliability.md)
 FUZZ_S ?= 3600

@@ -26,6 +26,7 @@
 #include "exit_codes.hpp"
 #include "outputs_guard.hpp"
 #include "linear_commands.hpp"
+#include "frate/version.hpp"
 #include "sweep_command.hpp"
 
 namespace fs = std::filesystem;
@@ -181,6 +182,8 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
     std::vector<std::string> pics;
     if (frate::have_pictures() && !th.t.empty())
       pics = frate::write_group_pictures(input, th, (out / "plots").string());
+    else if (!th.t.empty() && !quiet)
+      std::cerr << "frate: no plots/: " << frate::pictures_unavailable_reason() << '\n';
     write_summary(out, frate::summary_json(input, profile, results, th), status);
     if (!quiet) {
       std::cout << fmt::format("wrote {}/listing.txt, timehistory.csv ({} rows, {} channels), summary.json",
