@@ -33,7 +33,7 @@ endif()
 # the library: one folder per pipeline stage
 file(GLOB_RECURSE FRATE_LIB_SOURCES CONFIGURE_DEPENDS
   src/namelist/*.cpp src/input/*.cpp src/model/*.cpp src/elements/*.cpp
-  src/engine/*.cpp src/output/*.cpp src/sweep/*.cpp src/core/*.cpp)
+  src/engine/*.cpp src/output/*.cpp src/sweep/*.cpp src/core/*.cpp src/criteria/*.cpp)
 add_library(frate_lib STATIC ${FRATE_LIB_SOURCES})
 set_target_properties(frate_lib PROPERTIES OUTPUT_NAME frate)
 target_include_directories(frate_lib PUBLIC include PRIVATE src)
@@ -43,6 +43,18 @@ target_compile_definitions(frate_lib PUBLIC FRATE_VERSION="${PROJECT_VERSION}")
 if(PLPLOT_FOUND)
   target_link_libraries(frate_lib PRIVATE PkgConfig::PLPLOT)
   target_compile_definitions(frate_lib PRIVATE FRATE_HAVE_PLPLOT=1)
+endif()
+# safety criteria (issue 13): liquid-dsp designs the Butterworth filters; Debian's
+# libliquid-dev ships no pkg-config file
+find_path(LIQUID_INCLUDE_DIR liquid/liquid.h REQUIRED)
+find_library(LIQUID_LIBRARY liquid REQUIRED)
+target_include_directories(frate_lib PRIVATE ${LIQUID_INCLUDE_DIR})
+target_link_libraries(frate_lib PRIVATE ${LIQUID_LIBRARY})
+target_compile_definitions(frate_lib PRIVATE FRATE_CRITERIA_DIR="${CMAKE_SOURCE_DIR}/criteria")
+# TEMPORARY: until results.hpp has FrameView (include/frate/detail/frame_view_shim.hpp)
+file(READ ${CMAKE_SOURCE_DIR}/include/frate/results.hpp FRATE_RESULTS_TEXT)
+if(NOT FRATE_RESULTS_TEXT MATCHES "struct FrameView")
+  target_compile_definitions(frate_lib PUBLIC FRATE_FRAMEVIEW_SHIM=1)
 endif()
 if(TOMLPP_FOUND)
   target_link_libraries(frate_lib PRIVATE PkgConfig::TOMLPP)

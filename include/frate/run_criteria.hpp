@@ -1,0 +1,23 @@
+#pragma once
+// Criteria over a run (criteria.hpp), until the Simulator's observer calls
+// CriteriaEvaluator::push() on every accepted step.
+
+#include "frate/criteria.hpp"
+#include "frate/results.hpp"
+#include "frate/run.hpp"
+
+namespace frate::criteria {
+
+/// The deck's run options, storing every step from t = 0 to STOPTM (no DEBUG).
+RunOptions every_step_options(const Model& model);
+
+/// Feeds every stored frame of `every_step` (a run with every_step_options()) to an
+/// evaluator. The report is marked interrupted when the run failed or was cancelled.
+CriteriaReport evaluate_results(const CriteriaSet& set, const Model& model, const Results& every_step,
+                                double speed_ft_per_s, const StaticLoads& statics);
+
+/// Runs the model storing every step and evaluates the set. Throws InputError for a
+/// criterion the run cannot carry (checked before the run).
+CriteriaReport evaluate_run(const CriteriaSet& set, const Model& model, double speed_ft_per_s);
+
+}  // namespace frate::criteria

@@ -1,0 +1,174 @@
+// The evaluator: fed every accepted step, it keeps the signals the criteria need and,
+// at the end, filters each (zero phase needs the whole signal), takes the windowed
+// statistic and compares the worst instance with the limit.
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "frate/criteria.hpp"
+#include "frate/input.hpp"
+#include "frate/model.hpp"
+
+namespace frate::criteria {
+
+bool CriteriaReport::all_pass() const { return failures() == 0; }
+
+int CriteriaReport::failures() const {
+  int n = 0;
+  for (const CriterionResult& r : results)
+    if (r.available && !r.pass) ++n;
+  return n;
+}
+
+double implied_speed_ft_per_s(const Model& m) {
+  const Excit& e = m.input.excit;
+  if (e.recsin && e.fq > 0.0 && e.fqdot == 0.0) return 2.0 * 39.0 * e.fq;
+  return 0.0;
+}
+
+CriteriaEvaluator::CriteriaEvaluator(const CriteriaSet& set, const Model& model, double dt_s,
+                                     double speed_ft_per_s)
+    : CriteriaEvaluator(set, model, dt_s, speed_ft_per_s, static_loads(model)) {}
+
+CriteriaEvaluator::CriteriaEvaluator(const CriteriaSet& set, const Model& model, double dt_s,
+                                     double speed_ft_per_s, const StaticLoads& statics)
+    : set_(set), model_(model), statics_(statics) {
+  init(dt_s, speed_ft_per_s);
+}
+
+void CriteriaEvaluator::init(double dt_s, double speed_ft_per_s) {
+  if (!(dt_s > 0.0)) throw ModelError(fmt::format("the step must be positive, not {}", dt_s));
+  dt_ = dt_s;
+  speed_ = speed_ft_per_s > 0.0 ? speed_ft_per_s : 0.0;
+  const double fs = 1.0 / dt_;
+
+  for (std::size_t ci = 0; ci < set_.criteria.size(); ++ci) {
+    const Criterion& c = set_.criteria[ci];
+    // what the step can carry and what the window needs, located at the criterion
+    try {
+      (void)ZeroPhaseFilter(c.filter, fs);
+    } catch (const ModelError& e) {
+      throw InputError({c.where.file, c.where.line, c.where.column, c.where.group, "filter"},
+                       fmt::format("{} (DELTAT = {:g} s)", e.what(), dt_));
+    }
+    if (c.window.distance_ft > 0.0 && !(speed_ > 0.0))
+      throw InputError({c.where.file, c.where.line, c.where.column, c.where.group, "window"},
+                       fmt::format("a window of {:g} ft needs the run's speed (give --speed-mph, or use RECSIN "
+                                   "jointed-track inputs)", c.window.distance_ft));
+
+    Slot slot{ci, {}};
+    std::vector<Quantity> qs = resolve_quantity(model_, c.quantity);
+    if (qs.empty()) {
+      missing_.push_back(fmt::format("{} does not give \"{}\"", program_name(model_.program), c.quantity));
+    } else {
+      missing_.emplace_back();
+      for (Quantity& q : qs) {
+        auto it = std::find_if(used_.begin(), used_.end(), [&](const Quantity& u) { return u.name == q.name; });
+        if (it == used_.end()) {
+          used_.push_back(std::move(q));
+          slot.signals.push_back(used_.size() - 1);
+        } else {
+          slot.signals.push_back(static_cast<std::size_t>(it - used_.begin()));
+        }
+      }
+    }
+    slots_.push_back(std::move(slot));
+  }
+
+  // room for every step of the run, so that push() allocates nothing
+  const std::size_t steps = static_cast<std::size_t>(std::max<long>(0, model_.n_steps)) + 1;
+  signals_.assign(used_.size(), {});
+  for (auto& s : signals_) s.reserve(steps);
+  t_.reserve(steps);
+}
+
+void CriteriaEvaluator::push(const FrameView& f) {
+  t_.push_back(f.t);
+  for (std::size_t i = 0; i < used_.size(); ++i) signals_[i].push_back(used_[i].value(model_, f, statics_));
+}
+
+namespace {
+
+bool passes(Compare c, double worst, double limit) {
+  switch (c) {
+    case Compare::ge: return worst >= limit;
+    case Compare::gt: return worst > limit;
+    case Compare::le: return worst <= limit;
+    case Compare::lt: return worst < limit;
+  }
+  return false;
+}
+
+// a worse value for the comparison: lower for >= / >, higher for <= / <
+bool worse(Compare c, double a, double b) {
+  return (c == Compare::ge || c == Compare::gt) ? a < b : a > b;
+}
+
+}  // namespace
+
+CriteriaReport CriteriaEvaluator::finish() {
+  CriteriaReport r;
+  r.set_name = set_.name;
+  r.set_title = set_.title;
+  r.set_source = set_.source;
+  r.set_file = set_.file;
+  r.dt_s = dt_;
+  r.speed_ft_per_s = speed_;
+  r.samples = t_.size();
+  r.t = t_;
+  r.judged_from_s = judge_from_;
+  const double fs = 1.0 / dt_;
+  std::size_t i0 = 0;
+  while (i0 + 1 < t_.size() && t_[i0] < judge_from_ - 1e-9) ++i0;
+
+  for (const Slot& slot : slots_) {
+    const Criterion& c = set_.criteria[slot.criterion];
+    CriterionResult out;
+    out.id = c.id;
+    out.title = c.title;
+    out.source = c.source;
+    out.quantity = c.quantity;
+    out.filter = describe(c.filter);
+    out.window = describe(c.window);
+    out.stat = c.stat;
+    out.compare = c.compare;
+    out.limit = c.limit;
+    out.confirmed = c.confirmed;
+    out.why = missing_[slot.criterion];
+    out.available = out.why.empty() && !t_.empty();
+    if (out.why.empty() && t_.empty()) out.why = "the run stored no step";
+    if (!out.available) {
+      out.pass = true;
+      out.worst = out.margin = out.margin_fraction = std::numeric_limits<double>::quiet_NaN();
+      r.results.push_back(std::move(out));
+      continue;
+    }
+    const ZeroPhaseFilter filter(c.filter, fs);
+    const std::size_t w = c.window.samples(dt_, speed_);
+    bool first = true;
+    for (std::size_t k : slot.signals) {
+      std::vector<double> y = filter.apply(signals_[k]);
+      Worst worst = worst_in_windows(std::span<const double>(y).subspan(i0), c.stat, w);
+      worst.start += i0;
+      if (first || worse(c.compare, worst.value, out.worst)) {
+        first = false;
+        out.worst = worst.value;
+        out.instance = used_[k].name;
+        out.unit = used_[k].unit;
+        out.t_s = t_[std::min(worst.start, t_.size() - 1)];
+        out.signal = std::move(y);
+      }
+    }
+    out.distance_ft = speed_ > 0.0 ? out.t_s * speed_ : 0.0;
+    out.margin = (c.compare == Compare::ge || c.compare == Compare::gt) ? out.worst - c.limit : c.limit - out.worst;
+    out.margin_fraction = c.limit != 0.0 ? out.margin / std::fabs(c.limit) : std::numeric_limits<double>::quiet_NaN();
+    out.pass = passes(c.compare, out.worst, c.limit);
+    r.results.push_back(std::move(out));
+  }
+  return r;
+}
+
+}  // namespace frate::criteria

@@ -1,0 +1,159 @@
+// The verdicts: the SAFETY CRITERIA table of the listing, criteria.json, the pictures
+// of failing criteria, and whole-or-absent files.
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <fmt/format.h>
+
+#include "frate/criteria.hpp"
+#include "frate/pictures.hpp"
+
+namespace fs = std::filesystem;
+
+namespace frate::criteria {
+
+namespace {
+
+std::string num(double v) {
+  if (std::isnan(v)) return "-";
+  return fmt::format("{:.4g}", v);
+}
+
+nlohmann::json json_num(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  return v;
+}
+
+}  // namespace
+
+std::string criteria_table(const CriteriaReport& r) {
+  std::string s;
+  s += "\n\n                                        SAFETY CRITERIA\n\n";
+  s += fmt::format(" SET: {}{}\n", r.set_name, r.set_title.empty() ? "" : " - " + r.set_title);
+  if (!r.set_source.empty()) s += fmt::format(" SOURCE: {}\n", r.set_source);
+  s += fmt::format(" EVALUATED ON EVERY INTEGRATION STEP: {} STEPS OF {:g} S", r.samples, r.dt_s);
+  if (r.speed_ft_per_s > 0.0) s += fmt::format(", SPEED {:.4g} FT/S ({:.4g} MPH)", r.speed_ft_per_s, r.speed_ft_per_s * 15.0 / 22.0);
+  s += "\n";
+  s += fmt::format(" JUDGED FROM T = {:g} S (STARTM); FILTERED FROM THE FIRST STEP\n", r.judged_from_s);
+  if (r.interrupted) s += " THE RUN STOPPED EARLY: THE VERDICTS COVER THE STEPS TAKEN\n";
+  s += "\n";
+  s += fmt::format(" {:<28} {:>4} {:>9} {:>10}  {:<28} {:>9} {:>9} {:>10} {:>8}  {}\n", "CRITERION", "STAT", "LIMIT",
+                   "WORST", "WHERE", "TIME S", "DIST FT", "MARGIN", "MARGIN%", "VERDICT");
+  for (const CriterionResult& c : r.results) {
+    const std::string limit = fmt::format("{}{}", compare_name(c.compare), num(c.limit));
+    if (!c.available) {
+      s += fmt::format(" {:<28} {:>4} {:>9} {:>10}  {}\n", c.id, stat_name(c.stat), limit, "-",
+                       "NOT EVALUATED: " + c.why);
+      continue;
+    }
+    const std::string where = c.instance.substr(c.instance.find('.') == std::string::npos ? 0 : c.instance.find('.') + 1);
+    s += fmt::format(" {:<28} {:>4} {:>9} {:>10}  {:<28} {:>9.4f} {:>9} {:>10} {:>8}  {}{}\n", c.id, stat_name(c.stat),
+                     limit, num(c.worst), where, c.t_s, r.speed_ft_per_s > 0.0 ? fmt::format("{:.1f}", c.distance_ft) : "-",
+                     num(c.margin), std::isnan(c.margin_fraction) ? "-" : fmt::format("{:.1f}", 100.0 * c.margin_fraction),
+                     c.pass ? "PASS" : "FAIL", c.confirmed ? "" : " (LIMIT TO BE CONFIRMED)");
+  }
+  s += fmt::format("\n {} OF {} CRITERIA FAIL. FILTERS ARE ZERO-PHASE (GAIN |H|^2); WINDOWS AS IN docs/criteria.md.\n",
+                   r.failures(), r.results.size());
+  return s;
+}
+
+nlohmann::json criteria_json(const CriteriaReport& r) {
+  nlohmann::json j;
+  j["set"] = {{"name", r.set_name}, {"title", r.set_title}, {"source", r.set_source}, {"file", r.set_file}};
+  j["step_s"] = r.dt_s;
+  j["samples"] = r.samples;
+  j["judged_from_s"] = r.judged_from_s;
+  j["speed_ft_per_s"] = r.speed_ft_per_s > 0.0 ? nlohmann::json(r.speed_ft_per_s) : nlohmann::json(nullptr);
+  j["interrupted"] = r.interrupted;
+  j["failures"] = r.failures();
+  j["all_pass"] = r.all_pass();
+  nlohmann::json list = nlohmann::json::array();
+  for (const CriterionResult& c : r.results) {
+    nlohmann::json e;
+    e["id"] = c.id;
+    e["title"] = c.title;
+    e["source"] = c.source;
+    e["quantity"] = c.quantity;
+    e["filter"] = c.filter;
+    e["window"] = c.window;
+    e["stat"] = std::string(stat_name(c.stat));
+    e["pass_if"] = std::string(compare_name(c.compare));
+    e["limit"] = c.limit;
+    e["limit_confirmed"] = c.confirmed;
+    e["evaluated"] = c.available;
+    if (!c.available) {
+      e["why_not"] = c.why;
+    } else {
+      e["unit"] = c.unit;
+      e["worst_instance"] = c.instance;
+      e["worst"] = json_num(c.worst);
+      e["time_s"] = c.t_s;
+      e["distance_ft"] = r.speed_ft_per_s > 0.0 ? nlohmann::json(c.distance_ft) : nlohmann::json(nullptr);
+      e["margin"] = json_num(c.margin);
+      e["margin_fraction"] = json_num(c.margin_fraction);
+      e["verdict"] = c.pass ? "PASS" : "FAIL";
+    }
+    list.push_back(std::move(e));
+  }
+  j["criteria"] = std::move(list);
+  return j;
+}
+
+void write_file_atomic(const std::string& path, const std::string& text) {
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::random_device rd;
+  const fs::path tmp = dir / fmt::format(".{}.{:08x}.tmp", target.filename().string(), rd());
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw IoError(fmt::format("cannot write {}", tmp.string()));
+    f << text;
+    f.flush();
+    if (!f) {
+      f.close();
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw IoError(fmt::format("cannot write {}", tmp.string()));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    std::error_code ec2;
+    fs::remove(tmp, ec2);
+    throw IoError(fmt::format("cannot write {}: {}", path, ec.message()));
+  }
+}
+
+std::vector<std::string> write_criteria_pictures(const CriteriaReport& r, const std::string& dir) {
+  std::vector<std::string> out;
+  if (!have_pictures()) return out;
+  for (const CriterionResult& c : r.results) {
+    if (!c.available || c.pass || c.signal.empty()) continue;
+    PlotSpec p;
+    p.title = fmt::format("{}: {} {} {} {} (worst {} at {:.3f} s)", c.id, stat_name(c.stat), c.window,
+                          compare_name(c.compare), num(c.limit), num(c.worst), c.t_s);
+    p.x_label = "time, s";
+    p.y_label = fmt::format("{}, {}", c.instance, c.unit);
+    const std::size_t n = std::min(c.signal.size(), r.t.size());
+    Curve sig{fmt::format("{} filtered ({})", c.instance, c.filter), {r.t.begin(), r.t.begin() + static_cast<std::ptrdiff_t>(n)},
+              {c.signal.begin(), c.signal.begin() + static_cast<std::ptrdiff_t>(n)}};
+    p.curves.push_back(std::move(sig));
+    // a min / max statistic is compared with the signal itself; p2p and rms are not
+    if (c.stat == Stat::min || c.stat == Stat::max) {
+      Curve lim{fmt::format("limit {}{}", compare_name(c.compare), num(c.limit)), {r.t.front(), r.t[n - 1]},
+                {c.limit, c.limit}};
+      p.curves.push_back(std::move(lim));
+    }
+    const std::string base = (fs::path(dir) / ("criterion_" + c.id)).string();
+    write_plot(p, base);
+    out.push_back(base);
+  }
+  return out;
+}
+
+}  // namespace frate::criteria
