@@ -19,6 +19,7 @@
 #include "frate/output.hpp"
 #include "frate/pictures.hpp"
 #include "frate/run.hpp"
+#include "criteria_command.hpp"
 #include "sweep_command.hpp"
 
 namespace fs = std::filesystem;
@@ -77,7 +78,7 @@ int cmd_check(const Common& c) {
   return ok;
 }
 
-int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
+int cmd_run(const Common& c, const std::string& out_dir, bool quiet, const CriteriaOptions& crit) {
   const frate::Fidelity fid = parse_fidelity(c.compat);
   const frate::Input input = frate::read_input(c.deck, parse_program(c.program));
   const frate::CompatProfile profile = frate::compat_profile(fid, input.program);
@@ -97,6 +98,7 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
   }
 
   const frate::Model model = frate::build_model(input, profile);
+  const auto criteria_set = load_criteria_option(crit);  // a bad criteria file stops before the run
   frate::RunOptions options = frate::default_run_options(input);
   options.print_every_steps = frate::print_interval_steps(input);
   const frate::Results results = frate::run(model, options);
@@ -105,6 +107,8 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
   const frate::TimeHistory th = frate::tabulate(model, results, channels);
   std::string body = frate::run_listing(model, results);
   if (!results.failure) body += frate::printer_plots(input, th);
+  int criteria_failures = 0;
+  if (criteria_set && !results.failure) body += run_criteria(*criteria_set, crit, model, out_dir, criteria_failures);
 
   if (!out_dir.empty()) {
     listing_file << body << std::flush;
@@ -133,6 +137,7 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet) {
     std::cerr << fmt::format("frate: {} (the outputs hold the run up to then)\n", results.failure->message);
     return numerical;
   }
+  if (crit.strict && criteria_failures > 0) return k_exit_criteria_failed;
   return ok;
 }
 
@@ -144,7 +149,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Exit status: 0 success, 2 input error (file, line, group and variable named), "
-      "3 numerical failure (time and DOF named; outputs so far kept), 1 anything else.");
+      "3 numerical failure (time and DOF named; outputs so far kept), 4 a safety criterion failed "
+      "(run --criteria --strict), 1 anything else.");
 
   Common check_opts;
   auto* check = app.add_subcommand("check", "validate a deck and print its input listing");
@@ -158,9 +164,12 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir,
                   "write listing.txt, timehistory.csv, summary.json and plots/ into this folder");
   run->add_flag("--quiet", quiet, "print nothing on standard output");
+  CriteriaOptions criteria_opts;
+  add_criteria_options(run, criteria_opts);
 
   int sweep_exit = ok;
   add_sweep_command(app, sweep_exit);
+  add_regime_command(app, sweep_exit);  // one subcommand runs: they share the exit code
 
   try {
     app.parse(argc, argv);
@@ -171,7 +180,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*check) return cmd_check(check_opts);
-    if (*run) return cmd_run(run_opts, out_dir, quiet);
+    if (*run) return cmd_run(run_opts, out_dir, quiet, criteria_opts);
     return sweep_exit;
   } catch (const frate::InputError& e) {
     std::cerr << "frate: " << e.what() << '\n';

@@ -1,0 +1,40 @@
+#pragma once
+// Safety criteria in the command (issue 13): the `--criteria NAME|FILE [--strict]
+// [--speed-mph V]` options of `frate run`, and the `frate regime` subcommand.
+
+#include <optional>
+#include <string>
+
+#include "frate/criteria.hpp"
+
+namespace CLI {
+class App;
+}
+namespace frate {
+struct Model;
+}
+
+/// Exit status of `frate run --criteria ... --strict` when a criterion fails.
+inline constexpr int k_exit_criteria_failed = 4;
+
+struct CriteriaOptions {
+  std::string criteria;   // NAME or FILE; empty: no criteria
+  bool strict = false;    // exit 4 when a criterion fails
+  double speed_mph = 0.0; // 0: implied by the deck (RECSIN on 39-ft rail) or unknown
+};
+
+/// Adds --criteria, --strict and --speed-mph to `run`.
+void add_criteria_options(CLI::App* run, CriteriaOptions& o);
+
+/// The set, read before the run so that a bad file stops it early; nullopt without --criteria.
+std::optional<frate::criteria::CriteriaSet> load_criteria_option(const CriteriaOptions& o);
+
+/// Evaluates the set on every step of the model's run, writes criteria.json and the
+/// pictures of failing criteria into `out_dir` (when not empty) and returns the SAFETY
+/// CRITERIA table for the listing. `failures` gets the number of failing criteria.
+std::string run_criteria(const frate::criteria::CriteriaSet& set, const CriteriaOptions& o,
+                         const frate::Model& model, const std::string& out_dir, int& failures);
+
+/// Adds "regime twist-roll|pitch-bounce|yaw-sway DECK [--speeds A:B:S] [--depth IN]
+/// [--criteria NAME|FILE] [--out DIR]". `exit_code` must outlive app.parse().
+void add_regime_command(CLI::App& app, int& exit_code);

@@ -1,0 +1,69 @@
+#pragma once
+// Standard test regimes (issue 13): a perturbation built on the jointed-track RECSIN
+// inputs (track.hpp), run across speeds, each run judged by a criteria set, and a
+// report of the worst margin per criterion against speed. docs/criteria.md.
+//
+//   twist-roll    staggered 39-ft joints, vertical inputs (AMP 1,0,1,1,0,1)
+//   pitch-bounce  square 39-ft joints, vertical inputs
+//   yaw-sway      a lateral cusp at each joint (AMP 0,1,0,0,1,0), the A truck L later
+//
+// The depth is the rectified sine's peak-to-peak, DIN (Section 6.3: ZI = AMP·DIN·(|sin| - 0.5)).
+// The track-geometry sources of the track issue are not on main yet: RECSIN it is.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "frate/compat.hpp"
+#include "frate/criteria.hpp"
+#include "frate/input.hpp"
+
+namespace frate {
+
+enum class Regime { twist_roll, pitch_bounce, yaw_sway };
+
+std::string_view regime_name(Regime r);  // "twist-roll" ...
+/// Throws InputError for an unknown name.
+Regime parse_regime(std::string_view name);
+
+struct RegimeSpec {
+  Regime regime = Regime::twist_roll;
+  std::vector<double> speeds_mph;  // frate's default 10:40:0.5
+  double depth_in = 0.75;          // DIN, in; frate's default
+  double rail_length_ft = 39.0;
+  Fidelity fidelity = Fidelity::documented;
+};
+
+/// The deck of one speed: SINEIN off, RECSIN on, FQ and PHAS from the track, AMP and DIN
+/// from the regime. Validated; throws InputError.
+Input regime_input(const Input& base, const RegimeSpec& spec, double speed_mph);
+
+struct RegimeCase {
+  double speed_mph = 0.0;
+  bool ok = false;
+  std::string message;                         // why not ok
+  std::vector<double> margin_fraction;         // per criterion; NaN when not evaluated
+  std::vector<double> worst;                   // per criterion, in its unit
+  std::vector<char> pass;                      // per criterion
+};
+
+struct RegimeResult {
+  RegimeSpec spec;
+  std::string deck;
+  criteria::CriteriaSet set;
+  std::vector<std::string> units;              // per criterion (from the first evaluated case)
+  std::vector<RegimeCase> cases;               // in speed order
+  /// The lowest speed at which any criterion fails; NaN when none fails.
+  double critical_speed_mph() const;
+};
+
+/// Runs every speed on `jobs` threads (0: hardware concurrency).
+RegimeResult run_regime(const Input& base, const std::string& deck_name, const RegimeSpec& spec,
+                        const criteria::CriteriaSet& set, int jobs);
+
+/// Writes DIR/report.md, DIR/regime.csv and, with PLplot, DIR/margin_<id>.png/svg (margin
+/// as a fraction of the limit against speed, with the limit at 0). Files are whole or
+/// absent. Returns the report's path. Throws IoError.
+std::string write_regime_report(const RegimeResult& r, const std::string& dir);
+
+}  // namespace frate

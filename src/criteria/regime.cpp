@@ -1,0 +1,247 @@
+// The standard regimes: a perturbation per speed, the criteria per run, the report.
+
+#include "frate/regime.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+
+#include <fmt/format.h>
+
+#include "frate/model.hpp"
+#include "frate/pictures.hpp"
+#include "frate/run_criteria.hpp"
+#include "frate/sweep.hpp"
+#include "frate/track.hpp"
+#include "frate/variables.hpp"
+
+namespace fs = std::filesystem;
+
+namespace frate {
+
+namespace {
+
+constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
+
+double wrap_deg(double a) {
+  double r = std::fmod(a, 360.0);
+  if (r < 0.0) r += 360.0;
+  return r >= 360.0 ? r - 360.0 : r;
+}
+
+std::string cell(double v) { return std::isnan(v) ? "" : fmt::format("{}", v); }
+
+}  // namespace
+
+std::string_view regime_name(Regime r) {
+  switch (r) {
+    case Regime::twist_roll: return "twist-roll";
+    case Regime::pitch_bounce: return "pitch-bounce";
+    case Regime::yaw_sway: return "yaw-sway";
+  }
+  return "twist-roll";
+}
+
+Regime parse_regime(std::string_view name) {
+  std::string s(name);
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (s == "twist-roll" || s == "twist_roll") return Regime::twist_roll;
+  if (s == "pitch-bounce" || s == "pitch_bounce") return Regime::pitch_bounce;
+  if (s == "yaw-sway" || s == "yaw_sway") return Regime::yaw_sway;
+  throw InputError({"", 0, 0, "", "regime"},
+                   fmt::format("unknown regime \"{}\" (twist-roll, pitch-bounce, yaw-sway)", name));
+}
+
+Input regime_input(const Input& base, const RegimeSpec& spec, double speed_mph) {
+  Input in = base;
+  JointedTrack track;
+  track.speed_mph = speed_mph;
+  track.rail_length_ft = spec.rail_length_ft;
+  track.joints = spec.regime == Regime::pitch_bounce ? Joints::square : Joints::staggered;
+  apply_jointed_track(in, track);
+  Excit& e = in.excit;
+  e.din = spec.depth_in;
+  e.vin = 0.0;
+  e.gin = 0.0;
+  e.pulse = false;
+  e.hunt = false;
+  if (spec.regime == Regime::yaw_sway) {
+    // a lateral cusp at each joint of one rail line; the A truck meets it L later
+    e.amp = {0.0, 1.0, 0.0, 0.0, 1.0, 0.0};
+    e.phas[1] = 0.0;
+    e.phas[4] = wrap_deg(180.0 * (in.vehic.l / 12.0) / spec.rail_length_ft);
+  } else {
+    e.amp = {1.0, 0.0, 1.0, 1.0, 0.0, 1.0};
+  }
+  validate(in);
+  return in;
+}
+
+double RegimeResult::critical_speed_mph() const {
+  for (const RegimeCase& c : cases) {
+    if (!c.ok) continue;
+    for (char p : c.pass)
+      if (!p) return c.speed_mph;
+  }
+  return k_nan;
+}
+
+RegimeResult run_regime(const Input& base, const std::string& deck_name, const RegimeSpec& spec,
+                        const criteria::CriteriaSet& set, int jobs) {
+  RegimeResult out;
+  out.spec = spec;
+  out.deck = deck_name;
+  out.set = set;
+  const std::size_t nc = set.criteria.size();
+  const CompatProfile profile = compat_profile(spec.fidelity, base.program);
+
+  // each speed is a case of the sweep pool: margins, then worst values, then pass flags
+  std::vector<Case> cases;
+  for (std::size_t i = 0; i < spec.speeds_mph.size(); ++i) cases.push_back({static_cast<int>(i) + 1, {spec.speeds_mph[i]}});
+  std::vector<std::string> units(nc);
+  std::mutex units_mutex;
+  const CaseRunner runner = [&](const Case& c) -> std::vector<double> {
+    const Input in = regime_input(base, spec, c.values[0]);
+    const Model model = build_model(in, profile);
+    const criteria::CriteriaReport rep = criteria::evaluate_run(set, model, mph_to_ft_per_s(c.values[0]));
+    std::vector<double> v(3 * nc, k_nan);
+    for (std::size_t k = 0; k < nc && k < rep.results.size(); ++k) {
+      const criteria::CriterionResult& r = rep.results[k];
+      if (!r.available) continue;
+      v[k] = r.margin_fraction;
+      v[nc + k] = r.worst;
+      v[2 * nc + k] = r.pass ? 1.0 : 0.0;
+      std::lock_guard<std::mutex> lock(units_mutex);
+      if (units[k].empty()) units[k] = r.unit;
+    }
+    if (rep.interrupted) throw NumericalError(rep.t.empty() ? 0.0 : rep.t.back(), "-", "the run stopped early");
+    return v;
+  };
+  const std::vector<CaseResult> results = run_cases(cases, runner, jobs);
+  out.units = units;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    RegimeCase rc;
+    rc.speed_mph = spec.speeds_mph[i];
+    rc.ok = results[i].status == CaseStatus::ok;
+    rc.message = results[i].message;
+    if (rc.ok) {
+      const std::vector<double>& v = results[i].metrics;
+      rc.margin_fraction.assign(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(nc));
+      rc.worst.assign(v.begin() + static_cast<std::ptrdiff_t>(nc), v.begin() + static_cast<std::ptrdiff_t>(2 * nc));
+      for (std::size_t k = 0; k < nc; ++k) rc.pass.push_back(!(v[2 * nc + k] == 0.0));
+    }
+    out.cases.push_back(std::move(rc));
+  }
+  return out;
+}
+
+std::string write_regime_report(const RegimeResult& r, const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("cannot create {}: {}", dir, ec.message()));
+  const std::size_t nc = r.set.criteria.size();
+
+  // regime.csv: one row per speed
+  std::string csv = "speed_mph";
+  for (const auto& c : r.set.criteria) csv += fmt::format(",margin_fraction({0}),worst({0}),verdict({0})", c.id);
+  csv += ",status,message\n";
+  for (const RegimeCase& c : r.cases) {
+    csv += fmt::format("{}", c.speed_mph);
+    for (std::size_t k = 0; k < nc; ++k) {
+      if (c.ok) csv += fmt::format(",{},{},{}", cell(c.margin_fraction[k]), cell(c.worst[k]),
+                                   std::isnan(c.margin_fraction[k]) && std::isnan(c.worst[k]) ? "" : c.pass[k] ? "PASS" : "FAIL");
+      else csv += ",,,";
+    }
+    std::string msg = c.message;
+    for (char& ch : msg)
+      if (ch == '"' || ch == '\n') ch = '\'';
+    csv += fmt::format(",{},\"{}\"\n", c.ok ? "ok" : "failed", msg);
+  }
+  criteria::write_file_atomic((fs::path(dir) / "regime.csv").string(), csv);
+
+  // one picture per criterion: margin fraction against speed, the limit at 0
+  std::vector<std::string> pics(nc);
+  if (have_pictures()) {
+    for (std::size_t k = 0; k < nc; ++k) {
+      Curve m{"margin / |limit|", {}, {}};
+      for (const RegimeCase& c : r.cases)
+        if (c.ok && !std::isnan(c.margin_fraction[k])) m.x.push_back(c.speed_mph), m.y.push_back(c.margin_fraction[k]);
+      if (m.x.empty()) continue;
+      PlotSpec p;
+      p.title = fmt::format("{} {}: {} ({})", regime_name(r.spec.regime), r.set.name, r.set.criteria[k].id,
+                            r.set.criteria[k].title);
+      p.x_label = "speed, mph";
+      p.y_label = "margin, fraction of the limit (below 0 fails)";
+      Curve lim{"limit (margin 0)", {m.x.front(), m.x.back()}, {0.0, 0.0}};
+      p.curves.push_back(std::move(m));
+      p.curves.push_back(std::move(lim));
+      const std::string base = (fs::path(dir) / ("margin_" + r.set.criteria[k].id)).string();
+      write_plot(p, base);
+      pics[k] = "margin_" + r.set.criteria[k].id + ".png";
+    }
+  }
+
+  // report.md
+  std::string md;
+  md += fmt::format("# {} regime: {}\n\n", regime_name(r.spec.regime), r.deck);
+  md += fmt::format("Criteria set **{}**: {}  \nSource: {}\n\n", r.set.name, r.set.title, r.set.source);
+  md += fmt::format("Perturbation: {} on {:g}-ft rail, RECSIN inputs (Section 6.3), depth DIN = {:g} in "
+                    "peak-to-peak; speeds {:g} to {:g} mph ({} runs). The depth and the speed range are frate's "
+                    "defaults, not taken from a standard (docs/criteria.md).\n\n",
+                    r.spec.regime == Regime::twist_roll     ? "staggered joints, vertical"
+                    : r.spec.regime == Regime::pitch_bounce ? "square joints, vertical"
+                                                            : "a lateral cusp at each joint",
+                    r.spec.rail_length_ft, r.spec.depth_in, r.spec.speeds_mph.empty() ? 0.0 : r.spec.speeds_mph.front(),
+                    r.spec.speeds_mph.empty() ? 0.0 : r.spec.speeds_mph.back(), r.cases.size());
+  const double vc = r.critical_speed_mph();
+  md += std::isnan(vc) ? "**Critical speed: none** - every criterion passes at every speed run.\n\n"
+                       : fmt::format("**Critical speed: {:g} mph** - the lowest speed at which a criterion fails.\n\n", vc);
+  md += "| criterion | limit | worst margin | at mph | failing speeds |\n|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < nc; ++k) {
+    const auto& c = r.set.criteria[k];
+    double worst = k_nan, at = k_nan;
+    std::string failing;
+    double run_from = k_nan, run_to = k_nan;
+    auto flush = [&] {
+      if (std::isnan(run_from)) return;
+      failing += fmt::format("{}{}", failing.empty() ? "" : ", ",
+                             run_from == run_to ? fmt::format("{:g}", run_from) : fmt::format("{:g}-{:g}", run_from, run_to));
+      run_from = run_to = k_nan;
+    };
+    for (const RegimeCase& rc : r.cases) {
+      if (!rc.ok || std::isnan(rc.margin_fraction[k])) continue;
+      if (std::isnan(worst) || rc.margin_fraction[k] < worst) worst = rc.margin_fraction[k], at = rc.speed_mph;
+      if (!rc.pass[k]) {
+        if (std::isnan(run_from)) run_from = rc.speed_mph;
+        run_to = rc.speed_mph;
+      } else {
+        flush();
+      }
+    }
+    flush();
+    md += fmt::format("| {} ({}){} | {} {:g} {} | {} | {} | {} |\n", c.id, c.title, c.confirmed ? "" : " *to be confirmed*",
+                      criteria::compare_name(c.compare), c.limit, k < r.units.size() ? r.units[k] : "",
+                      std::isnan(worst) ? "not evaluated" : fmt::format("{:.1f} %", 100.0 * worst),
+                      std::isnan(at) ? "" : fmt::format("{:g}", at), failing.empty() ? "none" : failing);
+  }
+  md += "\nMargin is (worst - limit) for a lower limit and (limit - worst) for an upper one, as a fraction of "
+        "|limit|; below 0 fails. regime.csv has every speed.\n\n";
+  int failed = 0;
+  for (const RegimeCase& c : r.cases)
+    if (!c.ok) ++failed;
+  if (failed) {
+    md += fmt::format("{} run{} failed and are left out:\n\n", failed, failed == 1 ? "" : "s");
+    for (const RegimeCase& c : r.cases)
+      if (!c.ok) md += fmt::format("- {:g} mph: {}\n", c.speed_mph, c.message);
+    md += "\n";
+  }
+  for (std::size_t k = 0; k < nc; ++k)
+    if (!pics[k].empty()) md += fmt::format("![{}]({})\n\n", r.set.criteria[k].id, pics[k]);
+  const std::string path = (fs::path(dir) / "report.md").string();
+  criteria::write_file_atomic(path, md);
+  return path;
+}
+
+}  // namespace frate
