@@ -20,7 +20,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "frate/detail/frame_view_shim.hpp"
 #include "frate/errors.hpp"
 #include "frate/results.hpp"
 

@@ -1,6 +1,8 @@
 #pragma once
-// Criteria over a run (criteria.hpp), until the Simulator's observer calls
+// Criteria over a run (criteria.hpp): a Simulator observer calls
 // CriteriaEvaluator::push() on every accepted step.
+
+#include <atomic>
 
 #include "frate/criteria.hpp"
 #include "frate/results.hpp"
@@ -16,8 +18,11 @@ RunOptions every_step_options(const Model& model);
 CriteriaReport evaluate_results(const CriteriaSet& set, const Model& model, const Results& every_step,
                                 double speed_ft_per_s, const StaticLoads& statics);
 
-/// Runs the model storing every step and evaluates the set. Throws InputError for a
-/// criterion the run cannot carry (checked before the run).
-CriteriaReport evaluate_run(const CriteriaSet& set, const Model& model, double speed_ft_per_s);
+/// Runs the model through a Simulator whose observer pushes every accepted step (the
+/// initial frame included) into an evaluator, and evaluates the set; nothing else is
+/// stored. Throws InputError for a criterion the run cannot carry (checked before the
+/// run). The report is marked interrupted when the run failed or `cancel` stopped it.
+CriteriaReport evaluate_run(const CriteriaSet& set, const Model& model, double speed_ft_per_s,
+                            const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace frate::criteria

@@ -38,21 +38,7 @@ void add_channel(std::vector<Quantity>& out, const Model& m, const std::string& 
   q.name = family + "." + instance;
   q.unit = std::string(ch->unit);
   q.how = fmt::format("{} (channel {}, {})", how, channel, ch->title);
-#if defined(FRATE_FRAMEVIEW_SHIM)
-  // TEMPORARY: the channels still take a Frame (allocates; gone with the shim)
-  q.value = [ch](const Model& mm, const FrameView& f, const StaticLoads&) {
-    Frame fr;
-    fr.t = f.t;
-    fr.y.assign(f.y.begin(), f.y.end());
-    fr.ydot.assign(f.ydot.begin(), f.ydot.end());
-    fr.force.assign(f.force.begin(), f.force.end());
-    fr.zi.assign(f.zi.begin(), f.zi.end());
-    fr.zid.assign(f.zid.begin(), f.zid.end());
-    return ch->value(mm, fr);
-  };
-#else
   q.value = [ch](const Model& mm, const FrameView& f, const StaticLoads&) { return ch->value(mm, f); };
-#endif
   out.push_back(std::move(q));
 }
 
@@ -66,13 +52,9 @@ std::vector<std::string> quantity_families() {
 }
 
 StaticLoads static_loads(const Model& m) {
-  const State s = static_equilibrium(m);
-  Workspace ws(m);
-  ws.statics = true;
-  std::vector<double> ydot(static_cast<std::size_t>(m.n_state()), 0.0);
-  derivatives(m, s.slip, 0.0, s.y.data(), ydot.data(), ws);
+  const StaticFrame f = static_frame(m, static_equilibrium(m));
   StaticLoads out;
-  for (int i = 0; i < 4; ++i) out.side[i] = ws.force[static_cast<std::size_t>(k_side_springs[i] - 1)];
+  for (int i = 0; i < 4; ++i) out.side[i] = f.force[static_cast<std::size_t>(k_side_springs[i] - 1)];
   return out;
 }
 
