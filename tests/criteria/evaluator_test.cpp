@@ -1,0 +1,168 @@
+// The evaluator on real runs: the rock-and-roll resonance of the FRATX1 example car
+// (docs/sweep.md: 18.5 mph on 39-ft staggered rail) and a wheel lift.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "frate/compat.hpp"
+#include "frate/criteria.hpp"
+#include "frate/input.hpp"
+#include "frate/model.hpp"
+#include "frate/run_criteria.hpp"
+#include "frate/simulator.hpp"
+#include "frate/track.hpp"
+
+using namespace frate;
+using namespace frate::criteria;
+
+namespace {
+
+Input jointed(double speed_mph, double din_in) {
+  Input in = read_input(std::string(FRATE_SOURCE_DIR) + "/examples/fradx1.nml");
+  apply_jointed_track(in, {speed_mph, 39.0, Joints::staggered});
+  in.excit.din = din_in;
+  in.contrl.debug = false;
+  return in;
+}
+
+const char* k_set =
+    "name = \"test\"\n"
+    "[[criterion]]\n"
+    "id = \"wheel\"\n"
+    "quantity = \"wheel_load_ratio\"\n"
+    "filter = { type = \"lowpass\", cutoff_Hz = 25 }\n"
+    "window = { distance_ft = 5 }\n"
+    "stat = \"min\"\n"
+    "pass_if = \">\"\n"
+    "limit = 0.1\n"
+    "[[criterion]]\n"
+    "id = \"roll\"\n"
+    "quantity = \"carbody_roll\"\n"
+    "window = { time_s = 100 }\n"
+    "stat = \"p2p\"\n"
+    "pass_if = \"<=\"\n"
+    "limit = 6\n"
+    "[[criterion]]\n"
+    "id = \"lift\"\n"
+    "quantity = \"wheel_load_ratio\"\n"
+    "stat = \"min\"\n"
+    "pass_if = \">\"\n"
+    "limit = 0\n";
+
+class Feed final : public StepObserver {
+ public:
+  explicit Feed(CriteriaEvaluator& e) : e_(e) {}
+  void on_frame(long, const FrameView& f) override { e_.push(f); }
+  CriteriaEvaluator& e_;
+};
+
+}  // namespace
+
+TEST(CriteriaEvaluator, RockAndRollMarginsAreSmallestAtResonance) {
+  const CriteriaSet set = parse_criteria(k_set, "test.toml");
+  const std::vector<double> speeds{8.0, 12.0, 16.0, 18.5, 21.0, 25.0, 30.0};
+  std::vector<double> wheel, roll;
+  for (double v : speeds) {
+    const Input in = jointed(v, 0.5);
+    const Model m = build_model(in, compat_profile(Fidelity::documented, in.program));
+    const CriteriaReport r = evaluate_run(set, m, mph_to_ft_per_s(v));
+    ASSERT_EQ(r.results.size(), 3u);
+    ASSERT_TRUE(r.results[0].available);
+    EXPECT_FALSE(r.interrupted);
+    EXPECT_EQ(r.samples, static_cast<std::size_t>(m.n_steps) + 1);  // every step, the initial frame too
+    wheel.push_back(r.results[0].margin_fraction);
+    roll.push_back(r.results[1].margin_fraction);
+  }
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    if (speeds[i] == 18.5) continue;
+    EXPECT_LT(wheel[3], wheel[i]) << speeds[i] << " mph";
+    EXPECT_LT(roll[3], roll[i]) << speeds[i] << " mph";
+  }
+}
+
+TEST(CriteriaEvaluator, WheelLiftFailsAtTheSeparationTime) {
+  const double v = 18.5;
+  const Input in = jointed(v, 1.5);
+  const Model m = build_model(in, compat_profile(Fidelity::documented, in.program));
+  const CriteriaSet set = parse_criteria(k_set, "test.toml");
+  CriteriaEvaluator ev(set, m, m.deltat, mph_to_ft_per_s(v));
+  Simulator sim(m);
+  Feed feed(ev);
+  feed.on_frame(0, sim.frame());
+  ASSERT_TRUE(sim.advance_to(m.n_steps, feed));
+  const CriteriaReport r = ev.finish();
+
+  // the first wheel-rail spring (1, 3, 7, 9) to separate
+  double t_lift = -1.0;
+  int spring = 0;
+  for (const Separation& s : sim.separations())
+    if (s.spring == 1 || s.spring == 3 || s.spring == 7 || s.spring == 9) {
+      t_lift = s.t, spring = s.spring;
+      break;
+    }
+  ASSERT_GT(t_lift, 0.0) << "the deck was meant to lift a wheel";
+  const char* side = spring == 1 ? "B_left" : spring == 3 ? "B_right" : spring == 7 ? "A_left" : "A_right";
+
+  // unfiltered, at the instant: the load reaches 0 first at the separation
+  const CriterionResult& lift = r.results[2];
+  EXPECT_FALSE(lift.pass);
+  EXPECT_EQ(lift.worst, 0.0);
+  EXPECT_EQ(lift.instance, std::string("wheel_load_ratio.") + side);
+  EXPECT_NEAR(lift.t_s, t_lift, 0.5 * m.deltat);
+  EXPECT_NEAR(lift.distance_ft, t_lift * mph_to_ft_per_s(v), 1e-9);
+
+  // the Part 238 form (25 Hz, held over 5 ft) fails too, within a window of the lift
+  const CriterionResult& wheel = r.results[0];
+  EXPECT_FALSE(wheel.pass);
+  EXPECT_LT(wheel.worst, 0.1);
+  EXPECT_LT(wheel.margin, 0.0);
+  const double window_s = 5.0 / mph_to_ft_per_s(v);
+  EXPECT_GT(wheel.t_s, t_lift - 2.0 * window_s);
+
+  // the listing table and criteria.json say FAIL
+  EXPECT_NE(criteria_table(r).find("FAIL"), std::string::npos);
+  EXPECT_EQ(criteria_json(r)["criteria"][2]["verdict"], "FAIL");
+  EXPECT_EQ(criteria_json(r)["failures"], r.failures());
+}
+
+TEST(CriteriaEvaluator, ReportsWhatTheModelDoesNotGive) {
+  const Input in = jointed(16.0, 0.5);
+  const Model m = build_model(in, compat_profile(Fidelity::documented, in.program));
+  const CriteriaSet set = parse_criteria(
+      "[[criterion]]\nid = \"x\"\nquantity = \"single_wheel_lv\"\nstat = \"max\"\npass_if = \"<=\"\nlimit = 1\n", "x.toml");
+  CriteriaEvaluator ev(set, m, m.deltat, 0.0);
+  const CriteriaReport r = ev.finish();
+  ASSERT_EQ(r.results.size(), 1u);
+  EXPECT_FALSE(r.results[0].available);
+  EXPECT_EQ(r.results[0].why, "FRATX1 does not give \"single_wheel_lv\"");
+  EXPECT_TRUE(r.all_pass());
+}
+
+TEST(CriteriaEvaluator, ErrorsAtTheCriterion) {
+  const Input in = jointed(16.0, 0.5);
+  const Model m = build_model(in, compat_profile(Fidelity::documented, in.program));
+  auto msg = [&](const std::string& text, double speed) {
+    try {
+      CriteriaEvaluator ev(parse_criteria(text, "e.toml"), m, m.deltat, speed);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string head = "[[criterion]]\nid = \"w\"\nquantity = \"wheel_load_ratio\"\nstat = \"min\"\npass_if = \">\"\nlimit = 0.1\n";
+  EXPECT_EQ(msg(head + "window = { distance_ft = 5 }\n", 0.0),
+            "e.toml:1:1: group criterion w, variable window: a window of 5 ft needs the run's speed (give "
+            "--speed-mph, or use RECSIN jointed-track inputs)");
+  EXPECT_EQ(msg(head + "filter = { type = \"lowpass\", cutoff_Hz = 150 }\n", 10.0),
+            "e.toml:1:1: group criterion w, variable filter: the cutoff 150 Hz is not inside (0, 100 Hz), the "
+            "Nyquist frequency 1/(2 DELTAT) (DELTAT = 0.005 s)");
+}
+
+TEST(CriteriaEvaluator, ImpliedSpeedIsTwoRailLengthsPerPeriod) {
+  const Input in = jointed(16.0, 0.5);
+  const Model m = build_model(in, compat_profile(Fidelity::documented, in.program));
+  EXPECT_NEAR(implied_speed_ft_per_s(m), mph_to_ft_per_s(16.0), 1e-9);
+}
