@@ -207,6 +207,7 @@ struct CriterionResult {
   std::string instance;       // the worst instance, e.g. "wheel_load_ratio.B_left"
   double worst = 0.0;         // in unit
   double t_s = 0.0;           // start of the worst window, s
+  std::size_t window_start = 0, window_samples = 1;  // the worst window, in samples
   double distance_ft = 0.0;   // t_s at the run's speed (0 when the speed is unknown)
   double margin = 0.0;        // signed, in unit: positive passes
   double margin_fraction = 0.0;  // margin / |limit|

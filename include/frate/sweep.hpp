@@ -82,11 +82,14 @@ struct MetricSpec {
     channel,         // a statistic of one output channel
     separations,     // the number of separations the run lists (the first 100)
     min_wheel_load,  // smallest vertical wheel force / its static value, all wheels
+    criterion,       // a safety criterion's margin / |limit| (criteria.hpp; below 0 fails)
   };
   Kind kind = Kind::channel;
   std::string channel;  // Kind::channel: "G.C" (IPLOT group.curve) or a channel key
   Statistic stat = Statistic::max;
-  /// The CSV column: "peak(3.4)", "separations", "min_wheel_load".
+  std::string criteria_set;  // Kind::criterion: the set as loaded (a shipped name or a file)
+  std::string criterion;     // Kind::criterion: the criterion's id
+  /// The CSV column: "peak(3.4)", "separations", "min_wheel_load", "margin(truck_side_lv)".
   std::string name() const;
 };
 
@@ -213,6 +216,7 @@ struct RunDigest {
   int separations = 0;
   std::vector<std::vector<double>> wheel_loads;     // per wheel, per frame, lb
   std::vector<double> wheel_static;                 // per wheel, lb
+  std::vector<double> criteria_margins;             // per Kind::criterion metric, in order
 };
 std::vector<double> compute_metrics(const Study& study, const RunDigest& digest);
 

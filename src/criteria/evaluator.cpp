@@ -153,12 +153,16 @@ CriteriaReport CriteriaEvaluator::finish() {
       std::vector<double> y = filter.apply(signals_[k]);
       Worst worst = worst_in_windows(std::span<const double>(y).subspan(i0), c.stat, w);
       worst.start += i0;
-      if (first || worse(c.compare, worst.value, out.worst)) {
+      // the worst instance; of equal ones, the one that got there first
+      if (first || worse(c.compare, worst.value, out.worst) ||
+          (worst.value == out.worst && worst.start < out.window_start)) {
         first = false;
         out.worst = worst.value;
         out.instance = used_[k].name;
         out.unit = used_[k].unit;
         out.t_s = t_[std::min(worst.start, t_.size() - 1)];
+        out.window_start = worst.start;
+        out.window_samples = w;
         out.signal = std::move(y);
       }
     }

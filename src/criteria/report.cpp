@@ -143,11 +143,22 @@ std::vector<std::string> write_criteria_pictures(const CriteriaReport& r, const 
     Curve sig{fmt::format("{} filtered ({})", c.instance, c.filter), {r.t.begin(), r.t.begin() + static_cast<std::ptrdiff_t>(n)},
               {c.signal.begin(), c.signal.begin() + static_cast<std::ptrdiff_t>(n)}};
     p.curves.push_back(std::move(sig));
-    // a min / max statistic is compared with the signal itself; p2p and rms are not
+    // a min / max statistic is compared with the signal itself; a p2p limit is drawn as a
+    // band of its height about the worst window's mid level; an RMS limit is in the title
     if (c.stat == Stat::min || c.stat == Stat::max) {
       Curve lim{fmt::format("limit {}{}", compare_name(c.compare), num(c.limit)), {r.t.front(), r.t[n - 1]},
                 {c.limit, c.limit}};
       p.curves.push_back(std::move(lim));
+    } else if (c.stat == Stat::p2p && c.window_start < n) {
+      const std::size_t e = std::min(n, c.window_start + std::max<std::size_t>(1, c.window_samples));
+      double lo = c.signal[c.window_start], hi = lo;
+      for (std::size_t i = c.window_start; i < e; ++i) lo = std::min(lo, c.signal[i]), hi = std::max(hi, c.signal[i]);
+      const double mid = 0.5 * (lo + hi);
+      for (double sgn : {-1.0, 1.0}) {
+        Curve band{fmt::format("limit: {} peak-to-peak about the worst window", num(c.limit)), {r.t.front(), r.t[n - 1]},
+                   {mid + sgn * 0.5 * c.limit, mid + sgn * 0.5 * c.limit}};
+        p.curves.push_back(std::move(band));
+      }
     }
     const std::string base = (fs::path(dir) / ("criterion_" + c.id)).string();
     write_plot(p, base);

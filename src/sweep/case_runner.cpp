@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <fmt/format.h>
@@ -11,7 +12,9 @@
 #include "frate/sweep.hpp"
 
 #include "frate/channels.hpp"
+#include "frate/criteria.hpp"
 #include "frate/model.hpp"
+#include "frate/run_criteria.hpp"
 #include "frate/run.hpp"
 #include "frate/run_options.hpp"
 #include "frate/variables.hpp"
@@ -102,6 +105,10 @@ std::vector<MetricInfo> describe_metrics(const Study& study, Program program) {
         info.unit = "-";
         info.title = "minimum vertical wheel load / static";
         break;
+      case MetricSpec::Kind::criterion:
+        info.unit = "-";
+        info.title = fmt::format("margin of {} / |limit| ({})", m.criterion, m.criteria_set);
+        break;
     }
     out.push_back(std::move(info));
   }
@@ -123,7 +130,23 @@ CaseRunner make_case_runner(const Input& base, const Study& study) {
   if (wheels_needed) wheels = wheel_channels(base.program);
   const CompatProfile profile = compat_profile(study.fidelity, base.program);
 
-  return [base, study, channels, wheels, profile](const Case& c) -> std::vector<double> {
+  // the criteria sets the margins come from, each read once, and where each margin is
+  std::vector<criteria::CriteriaSet> sets;
+  std::vector<std::pair<std::size_t, std::size_t>> margin_at;  // (set, criterion) per criterion metric
+  for (const MetricSpec& m : study.metrics) {
+    if (m.kind != MetricSpec::Kind::criterion) continue;
+    auto it = std::find_if(sets.begin(), sets.end(), [&](const criteria::CriteriaSet& s) { return s.file == m.criteria_set || s.name == m.criteria_set; });
+    if (it == sets.end()) {
+      sets.push_back(criteria::load_criteria(m.criteria_set));
+      sets.back().file = m.criteria_set;
+      it = sets.end() - 1;
+    }
+    std::size_t k = 0;
+    while (k < it->criteria.size() && it->criteria[k].id != m.criterion) ++k;
+    margin_at.emplace_back(static_cast<std::size_t>(it - sets.begin()), k);
+  }
+
+  return [base, study, channels, wheels, profile, sets, margin_at](const Case& c) -> std::vector<double> {
     const Input in = case_input(base, study, c);
     const Model model = build_model(in, profile);
     // a study's metrics sample every IPRINT steps, finer than the listing's NPRINT
@@ -150,6 +173,20 @@ CaseRunner make_case_runner(const Input& base, const Study& study) {
         for (const FrameView f : res.history)
           if (in_window(f)) v.push_back(ch->value(model, f));
         d.wheel_loads.push_back(std::move(v));
+      }
+    }
+    if (!sets.empty()) {
+      // the case's speed: the track's, else what a RECSIN deck implies
+      double speed_mph = study.track ? study.track->speed_mph : 0.0;
+      for (std::size_t j = 0; j < study.variables.size() && j < c.values.size(); ++j)
+        if (study.variables[j].name == k_track_speed) speed_mph = c.values[j];
+      const double speed = speed_mph > 0.0 ? speed_mph * 22.0 / 15.0 : criteria::implied_speed_ft_per_s(model);
+      std::vector<criteria::CriteriaReport> reports;
+      for (const criteria::CriteriaSet& s : sets) reports.push_back(criteria::evaluate_run(s, model, speed));
+      for (const auto& [si, ci] : margin_at) {
+        const auto& rs = reports[si].results;
+        d.criteria_margins.push_back(ci < rs.size() && rs[ci].available ? rs[ci].margin_fraction
+                                                                        : std::numeric_limits<double>::quiet_NaN());
       }
     }
     return compute_metrics(study, d);

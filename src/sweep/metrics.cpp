@@ -43,6 +43,7 @@ std::vector<double> compute_metrics(const Study& study, const RunDigest& digest)
   const std::vector<std::string> channels = study_channels(study);
   std::vector<double> out;
   out.reserve(study.metrics.size());
+  std::size_t next_margin = 0;
   for (const MetricSpec& m : study.metrics) {
     switch (m.kind) {
       case MetricSpec::Kind::channel: {
@@ -52,6 +53,10 @@ std::vector<double> compute_metrics(const Study& study, const RunDigest& digest)
       }
       case MetricSpec::Kind::separations:
         out.push_back(static_cast<double>(digest.separations));
+        break;
+      case MetricSpec::Kind::criterion:
+        out.push_back(next_margin < digest.criteria_margins.size() ? digest.criteria_margins[next_margin] : k_nan);
+        ++next_margin;
         break;
       case MetricSpec::Kind::min_wheel_load: {
         double r = k_nan;

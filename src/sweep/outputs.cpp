@@ -124,6 +124,10 @@ nlohmann::json study_json(const Study& study, const std::string& base_deck,
       x["kind"] = "channel";
       x["channel"] = m.channel;
       x["stat"] = std::string(statistic_name(m.stat));
+    } else if (m.kind == MetricSpec::Kind::criterion) {
+      x["kind"] = "criteria";
+      x["set"] = m.criteria_set;
+      x["criterion"] = m.criterion;
     } else {
       x["kind"] = m.kind == MetricSpec::Kind::separations ? "separations" : "min_wheel_load";
     }
@@ -185,7 +189,14 @@ std::vector<std::string> write_metric_plots(const Study& study, const std::vecto
     spec.title = fmt::format("{} vs {}", info ? info->title : name, xname == k_track_speed ? std::string("speed") : xname);
     spec.x_label = variable_label(xname);
     spec.y_label = info && info->unit != "-" && !info->unit.empty() ? fmt::format("{}, {}", name, info->unit) : name;
-    spec.curves.push_back(std::move(curve));
+    // a criterion's margin: its limit is 0
+    if (study.metrics[k].kind == MetricSpec::Kind::criterion && !curve.x.empty()) {
+      Curve limit{"limit (margin 0; below fails)", {curve.x.front(), curve.x.back()}, {0.0, 0.0}};
+      spec.curves.push_back(std::move(curve));
+      spec.curves.push_back(std::move(limit));
+    } else {
+      spec.curves.push_back(std::move(curve));
+    }
     const std::string base = (std::filesystem::path(dir) / ("metric_" + file_stem(name))).string();
     write_plot(spec, base);
     written.push_back(base);

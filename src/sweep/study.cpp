@@ -10,6 +10,9 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
+#include "frate/criteria.hpp"
 #include "frate/errors.hpp"
 #include "frate/sweep.hpp"
 
@@ -88,6 +91,7 @@ std::string MetricSpec::name() const {
   switch (kind) {
     case Kind::separations: return "separations";
     case Kind::min_wheel_load: return "min_wheel_load";
+    case Kind::criterion: return fmt::format("margin({})", criterion);
     case Kind::channel: break;
   }
   return fmt::format("{}({})", statistic_name(stat), channel);
@@ -423,9 +427,34 @@ Study parse_study(std::string_view text, const std::string& file_name) {
         if (const toml::node* kn = mt.get("kind")) kind = lower(rd.string(*kn, "metric", "kind"));
         for (const auto& [mk, mv] : mt) {
           const std::string k(mk.str());
-          if (k != "kind" && k != "channel" && k != "stat" && k != "stats")
-            throw rd.error(mk.source(), "metric", k, "unknown key (kind, channel, stat, stats)");
+          if (k != "kind" && k != "channel" && k != "stat" && k != "stats" && !(k == "set" && kind == "criteria"))
+            throw rd.error(mk.source(), "metric", k, "unknown key (kind, channel, stat, stats; set for criteria)");
           (void)mv;
+        }
+        if (kind == "criteria") {
+          // one margin column per criterion of the set (docs/criteria.md)
+          const toml::node* setn = mt.get("set");
+          if (!setn) throw rd.error(mt.source(), "metric", "set", "a criteria metric needs set = \"NAME\" or a file");
+          std::string set_name = rd.string(*setn, "metric", "set");
+          const std::filesystem::path beside = std::filesystem::path(file_name).parent_path() / set_name;
+          std::error_code ec;
+          if (!std::filesystem::is_regular_file(set_name, ec) && std::filesystem::is_regular_file(beside, ec))
+            set_name = beside.string();
+          criteria::CriteriaSet cs;
+          try {
+            cs = criteria::load_criteria(set_name);
+          } catch (const InputError& e) {
+            if (e.where().line > 0) throw;  // an error inside the set's file, located there
+            throw rd.error(setn->source(), "metric", "set", e.problem());
+          }
+          for (const criteria::Criterion& c : cs.criteria) {
+            MetricSpec m;
+            m.kind = MetricSpec::Kind::criterion;
+            m.criteria_set = set_name;
+            m.criterion = c.id;
+            st.metrics.push_back(m);
+          }
+          continue;
         }
         if (kind == "separations" || kind == "min_wheel_load") {
           MetricSpec m;
@@ -435,7 +464,7 @@ Study parse_study(std::string_view text, const std::string& file_name) {
         }
         if (kind != "channel")
           throw rd.error(mt.source(), "metric", "kind",
-                         fmt::format("unknown kind \"{}\" (channel, separations, min_wheel_load)", kind));
+                         fmt::format("unknown kind \"{}\" (channel, separations, min_wheel_load, criteria)", kind));
         const toml::node* cn = mt.get("channel");
         if (!cn) throw rd.error(mt.source(), "metric", "channel", "a channel metric needs channel = \"G.C\" or a key");
         const std::string channel = trim(rd.string(*cn, "metric", "channel"));

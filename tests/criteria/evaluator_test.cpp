@@ -84,11 +84,14 @@ TEST(CriteriaEvaluator, RockAndRollMarginsAreSmallestAtResonance) {
 }
 
 TEST(CriteriaEvaluator, WheelLiftFailsAtTheSeparationTime) {
-  const double v = 18.5;
-  const Input in = jointed(v, 1.5);
+  // 0.9 in at 20 mph lifts B right first at 6.85 s. RECSIN starts at |sin 0| - 0.5, a
+  // DIN/2 step of the rail at t = 0 that unloads a wheel in the initial frame: judge from 1 s
+  const double v = 20.0;
+  const Input in = jointed(v, 0.9);
   const Model m = build_model(in, compat_profile(Fidelity::documented, in.program));
   const CriteriaSet set = parse_criteria(k_set, "test.toml");
   CriteriaEvaluator ev(set, m, m.deltat, mph_to_ft_per_s(v));
+  ev.judge_from(1.0);
   Simulator sim(m);
   Feed feed(ev);
   feed.on_frame(0, sim.frame());
@@ -99,11 +102,11 @@ TEST(CriteriaEvaluator, WheelLiftFailsAtTheSeparationTime) {
   double t_lift = -1.0;
   int spring = 0;
   for (const Separation& s : sim.separations())
-    if (s.spring == 1 || s.spring == 3 || s.spring == 7 || s.spring == 9) {
+    if (s.t > 1.0 && (s.spring == 1 || s.spring == 3 || s.spring == 7 || s.spring == 9)) {
       t_lift = s.t, spring = s.spring;
       break;
     }
-  ASSERT_GT(t_lift, 0.0) << "the deck was meant to lift a wheel";
+  ASSERT_GT(t_lift, 1.0) << "the deck was meant to lift a wheel in mid-run";
   const char* side = spring == 1 ? "B_left" : spring == 3 ? "B_right" : spring == 7 ? "A_left" : "A_right";
 
   // unfiltered, at the instant: the load reaches 0 first at the separation
