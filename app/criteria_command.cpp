@@ -23,9 +23,6 @@ void add_criteria_options(CLI::App* run, CriteriaOptions& o) {
                   "judge the run by a criteria set: a shipped name (fra-part238-appendix-c, fra-213-333, "
                   "aar-chapter-xi) or a TOML file (docs/criteria.md); adds criteria.json and a SAFETY CRITERIA table");
   run->add_flag("--strict", o.strict, "with --criteria: exit with 4 when a criterion fails (default: 0)");
-  run->add_option("--speed-mph", o.speed_mph,
-                  "with --criteria: the train speed for distance windows (default: V = 2 x 39 ft x FQ for RECSIN)")
-      ->check(CLI::PositiveNumber);
 }
 
 std::optional<frate::criteria::CriteriaSet> load_criteria_option(const CriteriaOptions& o) {
@@ -35,7 +32,9 @@ std::optional<frate::criteria::CriteriaSet> load_criteria_option(const CriteriaO
 
 std::string run_criteria(const frate::criteria::CriteriaSet& set, const CriteriaOptions& o, const frate::Model& model,
                          const std::string& out_dir, int& failures) {
-  const double speed = o.speed_mph > 0.0 ? frate::mph_to_ft_per_s(o.speed_mph) : frate::criteria::implied_speed_ft_per_s(model);
+  // --speed-mph (TSPEED) or what a RECSIN deck implies
+  const double speed = frate::criteria::implied_speed_ft_per_s(model);
+  (void)o;
   const frate::criteria::CriteriaReport rep = frate::criteria::evaluate_run(set, model, speed);
   failures = rep.failures();
   if (!out_dir.empty()) {

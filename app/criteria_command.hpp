@@ -20,10 +20,9 @@ inline constexpr int k_exit_criteria_failed = 4;
 struct CriteriaOptions {
   std::string criteria;   // NAME or FILE; empty: no criteria
   bool strict = false;    // exit 4 when a criterion fails
-  double speed_mph = 0.0; // 0: implied by the deck (RECSIN on 39-ft rail) or unknown
 };
 
-/// Adds --criteria, --strict and --speed-mph to `run`.
+/// Adds --criteria and --strict to `run` (the speed is run's --speed-mph, EXCIT TSPEED).
 void add_criteria_options(CLI::App* run, CriteriaOptions& o);
 
 /// The set, read before the run so that a bad file stops it early; nullopt without --criteria.

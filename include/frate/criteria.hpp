@@ -281,7 +281,9 @@ void write_file_atomic(const std::string& path, const std::string& text);
 /// nothing when frate has no PLplot. Throws IoError.
 std::vector<std::string> write_criteria_pictures(const CriteriaReport& r, const std::string& dir);
 
-/// The speed a deck implies: V = 2·39 ft·FQ for RECSIN (39-ft rail), else 0 (unknown).
+/// The speed a deck implies, ft/s: TSPEED on a TRACK geometry file (at t = 0: TACCEL is
+/// not followed); V = 2·39 ft·FQ for RECSIN (39-ft rail, FQDOT = 0); TSPEED when given;
+/// else 0 (unknown).
 double implied_speed_ft_per_s(const Model& m);
 
 }  // namespace criteria

@@ -25,7 +25,9 @@ int CriteriaReport::failures() const {
 
 double implied_speed_ft_per_s(const Model& m) {
   const Excit& e = m.input.excit;
-  if (e.recsin && e.fq > 0.0 && e.fqdot == 0.0) return 2.0 * 39.0 * e.fq;
+  if (!e.track.empty() && e.tspeed > 0.0) return e.tspeed * 22.0 / 15.0;  // a geometry file at TSPEED
+  if (e.recsin && !e.sinein && e.fq > 0.0 && e.fqdot == 0.0) return 2.0 * 39.0 * e.fq;
+  if (e.tspeed > 0.0) return e.tspeed * 22.0 / 15.0;  // --speed-mph given
   return 0.0;
 }
 

@@ -67,6 +67,7 @@ Input regime_input(const Input& base, const RegimeSpec& spec, double speed_mph) 
   e.gin = 0.0;
   e.pulse = false;
   e.hunt = false;
+  e.track.clear();  // RECSIN, not a geometry file
   if (spec.regime == Regime::yaw_sway) {
     // a lateral cusp at each joint of one rail line; the A truck meets it L later
     e.amp = {0.0, 1.0, 0.0, 0.0, 1.0, 0.0};

@@ -1,9 +1,11 @@
-// The rail input a deck asks for (EXCIT, Section 6): the 1981 sources, alone or summed.
+// The rail input a deck asks for (EXCIT, Section 6): a track geometry file (TRACK, a frate
+// extension) or the 1981 sources, alone or summed with HUNT.
 // Adding a source: a RailInput class (sources.hpp or a file of its own) and a branch here.
 
 #include <cmath>
 
 #include "frate/errors.hpp"
+#include "frate/track_geometry.hpp"
 #include "rail/factory.hpp"
 #include "rail/sources.hpp"
 
@@ -28,7 +30,9 @@ Phase phase_of(const Excit& e) {
 std::shared_ptr<const RailInput> make_rail_input(const Input& in, double g, double deg_per_rad) {
   const Excit& e = in.excit;
   std::vector<std::shared_ptr<const RailInput>> parts;
-  if (e.sinein || e.recsin) {  // SINEIN takes precedence
+  if (!e.track.empty()) {  // a track geometry file (docs/track.md) replaces the 1981 rail inputs
+    parts.push_back(make_track_rail_input(in));
+  } else if (e.sinein || e.recsin) {  // SINEIN takes precedence
     PeriodicInput::Params p;
     p.wave = e.sinein ? PeriodicInput::Wave::sine : PeriodicInput::Wave::rectified_sine;
     p.phase = phase_of(e);

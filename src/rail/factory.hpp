@@ -9,7 +9,8 @@
 
 namespace frate::rail {
 
-/// SINEIN or RECSIN, else PULSE, plus HUNT when set; NoInput when none is.
+/// TRACK (a geometry file), else SINEIN or RECSIN, else PULSE; plus HUNT when set;
+/// NoInput when none is.
 /// g (in/s²) scales GIN; PHAS, PHASB, PHASA are divided by deg_per_rad (the profile's).
 /// Throws ModelError for a PULSE without SPEED or PL.
 /// The phase and SHAPE envelope of EXCIT (FQ, FQDOT, BETA, NDECAY, S1..S3).
