@@ -52,7 +52,7 @@ configure_file(include/frate/version.hpp.in ${CMAKE_BINARY_DIR}/include/frate/ve
 # PLplot are not in the library (frate_mpi, frate_plplot.so).
 file(GLOB_RECURSE FRATE_LIB_SOURCES CONFIGURE_DEPENDS
   src/namelist/*.cpp src/input/*.cpp src/model/*.cpp src/vehicles/*.cpp src/rail/*.cpp src/track/*.cpp
-  src/linear/*.cpp src/elements/*.cpp src/engine/*.cpp src/output/*.cpp src/sweep/*.cpp src/core/*.cpp)
+  src/linear/*.cpp src/criteria/*.cpp src/elements/*.cpp src/engine/*.cpp src/output/*.cpp src/sweep/*.cpp src/core/*.cpp)
 add_library(frate_lib STATIC ${FRATE_LIB_SOURCES})
 add_library(frate::frate ALIAS frate_lib)
 set_target_properties(frate_lib PROPERTIES OUTPUT_NAME frate EXPORT_NAME frate POSITION_INDEPENDENT_CODE ON)
@@ -73,6 +73,14 @@ if(TOMLPP_INCLUDE_DIR)
   target_include_directories(frate_lib SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR})
   target_compile_definitions(frate_lib PRIVATE FRATE_HAVE_TOML=1 TOML_HEADER_ONLY=1)
 endif()
+# safety criteria (issue 13): liquid-dsp designs the Butterworth filters; Debian's
+# libliquid-dev ships no pkg-config file
+find_path(LIQUID_INCLUDE_DIR liquid/liquid.h REQUIRED)
+# the archive when there is one (position-independent in Debian): no libliquid.so at start
+find_library(LIQUID_LIBRARY NAMES libliquid.a liquid REQUIRED)
+target_include_directories(frate_lib SYSTEM PRIVATE ${LIQUID_INCLUDE_DIR})
+target_link_libraries(frate_lib PRIVATE ${LIQUID_LIBRARY})
+target_compile_definitions(frate_lib PRIVATE FRATE_CRITERIA_DIR="${CMAKE_SOURCE_DIR}/criteria")
 
 # pictures: PLplot lives only in this plugin, loaded by dlopen when a picture is written
 if(PLPLOT_FOUND)

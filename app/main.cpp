@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "frate/run_criteria.hpp"
 #include "frate/compat.hpp"
 #include "frate/errors.hpp"
 #include "frate/input.hpp"
@@ -27,6 +28,7 @@
 #include "outputs_guard.hpp"
 #include "linear_commands.hpp"
 #include "frate/version.hpp"
+#include "criteria_command.hpp"
 #include "sweep_command.hpp"
 
 namespace fs = std::filesystem;
@@ -73,7 +75,8 @@ void add_common(CLI::App* cmd, Common& c) {
 }
 
 // the files `frate run --out` writes, summary.json last
-const std::vector<std::string> k_run_outputs = {"listing.txt", "timehistory.csv", "summary.json", "plots"};
+const std::vector<std::string> k_run_outputs = {"listing.txt", "timehistory.csv", "summary.json", "criteria.json",
+                                                "plots"};
 
 // frate run --track FILE --speed-mph V: the deck's EXCIT track variables (docs/track.md)
 struct TrackOptions {
@@ -119,13 +122,15 @@ void write_summary(const fs::path& dir, nlohmann::json j, const char* status) {
   frate::write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
 }
 
-int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force, const TrackOptions& track) {
+int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force, const TrackOptions& track,
+            const CriteriaOptions& crit) {
   const frate::Fidelity fid = parse_fidelity(c.compat);
   frate::Input input = frate::read_input(c.deck, parse_program(c.program));
   apply_track_options(input, track);
   const frate::CompatProfile profile = frate::compat_profile(fid, input.program);
   const std::string head = listing_head(input, fid);
   const fs::path out(out_dir);
+  const auto criteria_set = load_criteria_option(crit);  // a bad criteria file stops before the run
 
   if (!out_dir.empty()) {
     std::vector<std::string> inputs{c.deck};
@@ -140,6 +145,8 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
   frate::cli::install_interrupt_handlers();
   frate::Results results;
   std::optional<frate::Model> model;
+  std::optional<frate::criteria::CriteriaEvaluator> evaluator;
+  std::optional<frate::criteria::CriteriaFeed> feed;
   try {
     model.emplace(frate::build_model(input, profile));
     frate::RunOptions options = frate::run_options(input);
@@ -154,6 +161,12 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
                                             n.history + n.debug, frate::max_stored_frames));
     }
     options.cancel = frate::cli::interrupt_flag();
+    if (criteria_set) {  // judged on every step, as the run goes
+      evaluator.emplace(*criteria_set, *model, model->deltat, frate::criteria::implied_speed_ft_per_s(*model));
+      evaluator->judge_from(input.contrl.startm);
+      feed.emplace(*evaluator);
+      options.observer = &*feed;
+    }
     results = frate::run(*model, options);
   } catch (const frate::NumericalError& e) {
     if (!out_dir.empty()) {
@@ -169,6 +182,12 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
   const frate::TimeHistory th = frate::tabulate(*model, results, channels);
   std::string body = frate::run_listing(*model, results);
   if (!results.failure) body += frate::printer_plots(input, th);
+  int criteria_failures = 0;
+  if (evaluator && !results.failure) {
+    frate::criteria::CriteriaReport rep = evaluator->finish();
+    rep.interrupted = results.interrupted;
+    body += criteria_outputs(rep, out_dir, criteria_failures);
+  }
   const char* status = results.failure ? "failed" : results.interrupted ? "interrupted" : "complete";
 
   if (!out_dir.empty()) {
@@ -207,6 +226,7 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
                              out_dir.empty() ? "" : " (summary.json says \"interrupted\")");
     return frate::cli::interrupted_exit_code();
   }
+  if (crit.strict && criteria_failures > 0) return k_exit_criteria_failed;
   return ok;
 }
 
@@ -220,7 +240,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(
       "Exit status: 0 success, 2 input error (file, line, group and variable named), "
-      "3 numerical failure (time and DOF named; outputs so far kept), 130 / 143 interrupted by SIGINT / SIGTERM "
+      "3 numerical failure (time and DOF named; outputs so far kept), 4 a safety criterion failed "
+      "(run --criteria --strict), 130 / 143 interrupted by SIGINT / SIGTERM "
       "(outputs so far kept, summary.json says \"interrupted\"), 1 anything else (a write error names the file).");
 
   Common check_opts;
@@ -241,6 +262,8 @@ int main(int argc, char** argv) {
   run->add_option("--speed-mph", track_opts.speed_mph, "train speed on the track, mph (EXCIT TSPEED)");
   run->add_flag("--every-step", track_opts.every_step,
                 "store and write every integration step (timehistory.csv at the integration rate), not IPRINT's");
+  CriteriaOptions criteria_opts;
+  add_criteria_options(run, criteria_opts);
   bool force = false;
   run->add_flag("--force", force,
                 "replace another run's outputs in the --out folder (default: refuse); an input is never replaced");
@@ -248,6 +271,7 @@ int main(int argc, char** argv) {
   int sweep_exit = ok;
   add_sweep_command(app, sweep_exit);
   add_linear_commands(app, sweep_exit);
+  add_regime_command(app, sweep_exit);  // one subcommand runs: they share the exit code
 
   try {
     app.parse(argc, argv);
@@ -258,7 +282,7 @@ int main(int argc, char** argv) {
 
   return frate::cli::guarded(true, [&] {
     if (*check) return cmd_check(check_opts);
-    if (*run) return cmd_run(run_opts, out_dir, quiet, force, track_opts);
+    if (*run) return cmd_run(run_opts, out_dir, quiet, force, track_opts, criteria_opts);
     return sweep_exit;
   });
 }

@@ -14,6 +14,8 @@
 
 namespace frate {
 
+class StepObserver;
+
 /// What a run stores: the print schedule and the DEBUG window, in steps and seconds.
 /// run_options(Input) (frate/run_options.hpp) builds it from a deck: NPRINT steps between
 /// stored frames, STARTM..STOPTM, DEBUG in STARDB..STOPDB.
@@ -28,6 +30,9 @@ struct RunOptions {
   /// When set and true, the run stops after the step in progress and returns what it
   /// has with Results::interrupted set (a signal handler sets it; nothing else is needed).
   const std::atomic<bool>* cancel = nullptr;
+  /// When set, also sees every accepted frame, step 0 included, as the run goes (safety
+  /// criteria, streamed outputs): frate/simulator.hpp.
+  StepObserver* observer = nullptr;
 };
 
 /// Slip memory of one truck's friction snubbers, committed at accepted steps.

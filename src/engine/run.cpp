@@ -24,6 +24,7 @@ class Recorder final : public StepObserver {
   Recorder(const RunOptions& o, StoredFrames n, Results& r)
       : o_(o), n_(n), r_(r), every_(o.print_every_steps > 0 ? o.print_every_steps : 1) {}
   void on_frame(long step, const FrameView& f) override {
+    if (o_.observer) o_.observer->on_frame(step, f);
     // cheapest test first: a run that stores nothing skips the division and the windows
     if (static_cast<long>(r_.history.size()) < n_.history && step % every_ == 0 &&
         in_window(f.t, o_.store_from_s, o_.store_to_s))
