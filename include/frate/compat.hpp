@@ -2,7 +2,9 @@
 // The two fidelity modes. Every way the 1981 programs departed from the model
 // their manual documents is one named switch here, set together by the mode.
 // The physics reads the switches; nothing else in the code asks which mode ran.
-// docs/model.md lists each switch with the printed numbers that show it.
+// docs/model.md lists each switch with the printed numbers that show it. FRATX1.md and
+// FRATF1.md are the reconstruction of the 1981 equations, in shared/manual/reconstruction/
+// beside the checkout (../shared from the repository root).
 
 #include <string_view>
 
@@ -28,7 +30,7 @@ struct CompatProfile {
 
   // truck
   /// The truck dampers C(1)..C(5) act (Table 4-2). FRATX1 1981 ignored them: even 2 % of
-  /// the deck values loses printed t=.005 values (reconstruction FRATX1.md §13 item 1).
+  /// the deck values loses printed t=.005 values (shared/manual/reconstruction/FRATX1.md §13 item 1).
   bool truck_dampers_c1_to_c5 = true;
   /// The wheel/rail dampers C(1..3), C(7..9) see the rail input rate as well as the truck
   /// velocity. FRATF1 1981's printed F1(.005) needs the truck velocity only (FRATF1.md §5).

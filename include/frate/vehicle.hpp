@@ -34,6 +34,13 @@ struct PointMotion {
   double xdd = 0.0, zdd = 0.0, phidd = 0.0;
 };
 
+/// A channel that measures a quantity the safety criteria know by family (docs/criteria.md):
+/// e.g. {"carbody_vertical_acc", "B", "6.3", "carbody vertical acceleration over the B truck"}.
+struct ChannelRole {
+  std::string_view family, where, channel, how;
+  int lading = 0;  // the lading (1-based) the channel needs, 0 for none
+};
+
 class Vehicle {
  public:
   virtual ~Vehicle() = default;
@@ -77,6 +84,9 @@ class Vehicle {
   /// The output channels (IPLOT groups) and their group titles.
   virtual std::span<const Channel> channels() const = 0;
   virtual std::span<const std::string_view> group_titles() const = 0;
+
+  /// The channels that give the criteria's acceleration quantities.
+  virtual std::span<const ChannelRole> criteria_channels() const = 0;
 
   /// Names of the points point_motion() knows, e.g. "carbody.centre_plate.B".
   virtual std::span<const std::string_view> point_names() const = 0;

@@ -133,39 +133,10 @@ std::vector<Quantity> quantities(const Model& m) {
     out.push_back(std::move(q));
   }
 
-  // accelerations at named points, from the channel table
-  if (m.program == Program::FRATX1) {
-    add_channel(out, m, "carbody_vertical_acc", "B", "6.3", "carbody vertical acceleration over the B truck");
-    add_channel(out, m, "carbody_vertical_acc", "A", "6.4", "carbody vertical acceleration over the A truck");
-    add_channel(out, m, "carbody_lateral_acc", "B_bottom", "7.2", "carbody lateral acceleration, centre-plate plane at B");
-    add_channel(out, m, "carbody_lateral_acc", "B_top", "7.3", "carbody lateral acceleration, top at B");
-    add_channel(out, m, "carbody_lateral_acc", "A_top", "7.4", "carbody lateral acceleration, top at A");
-    add_channel(out, m, "truck_vertical_acc", "B", "6.1", "truck B c.g. vertical acceleration");
-    add_channel(out, m, "truck_vertical_acc", "A", "6.2", "truck A c.g. vertical acceleration");
-    add_channel(out, m, "truck_lateral_acc", "B", "7.1", "truck B c.g. lateral acceleration");
-    for (int i = 1; i <= m.n_lading; ++i) {
-      add_channel(out, m, "lading_corner_vertical_acc", fmt::format("L{}", i), fmt::format("8.{}", i).c_str(),
-                  fmt::format("lading {} corner (BX, BY, BZ) vertical acceleration", i));
-      add_channel(out, m, "lading_corner_lateral_acc", fmt::format("L{}", i), fmt::format("9.{}", i).c_str(),
-                  fmt::format("lading {} corner (BX, BY, BZ) lateral acceleration", i));
-    }
-  } else {
-    add_channel(out, m, "carbody_vertical_acc", "B", "18.4", "flatcar vertical acceleration over the B truck");
-    add_channel(out, m, "carbody_vertical_acc", "A", "19.4", "flatcar vertical acceleration over the A truck");
-    add_channel(out, m, "truck_vertical_acc", "B", "18.1", "truck B c.g. vertical acceleration");
-    add_channel(out, m, "truck_vertical_acc", "A", "19.1", "truck A c.g. vertical acceleration");
-    add_channel(out, m, "truck_lateral_acc", "B", "18.2", "truck B c.g. lateral acceleration");
-    add_channel(out, m, "truck_lateral_acc", "A", "19.2", "truck A c.g. lateral acceleration");
-    // Table 5-7 gives the corners of ladings 1 and 4 only
-    if (m.n_lading >= 1) {
-      add_channel(out, m, "lading_corner_vertical_acc", "L1", "17.1", "lading 1 corner vertical acceleration");
-      add_channel(out, m, "lading_corner_lateral_acc", "L1", "17.3", "lading 1 corner lateral acceleration");
-    }
-    if (m.n_lading >= 4) {
-      add_channel(out, m, "lading_corner_vertical_acc", "L4", "17.2", "lading 4 corner vertical acceleration");
-      add_channel(out, m, "lading_corner_lateral_acc", "L4", "17.4", "lading 4 corner lateral acceleration");
-    }
-  }
+  // accelerations at named points, from the vehicle's channel table
+  for (const ChannelRole& r : m.vehicle->criteria_channels())
+    if (r.lading <= m.n_lading)
+      add_channel(out, m, std::string(r.family), std::string(r.where), std::string(r.channel).c_str(), std::string(r.how));
   return out;
 }
 

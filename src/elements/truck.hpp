@@ -4,7 +4,7 @@
 // where the 1981 programs differed, the difference is a CompatProfile switch applied
 // when the parameters are built (src/model/build_model.cpp), never a second copy.
 //
-// Coordinates (reconstruction FRATX1.md §1): x lateral, z up, roll φ positive when
+// Coordinates (shared/manual/reconstruction/FRATX1.md §1): x lateral, z up, roll φ positive when
 // the right side goes up (dz = +x·φ, dx = -z·φ). Left wheel at x = -R(1)/2.
 
 #include "elements/force_elements.hpp"

@@ -73,7 +73,7 @@ nlohmann::json modes_json(const Model& m, const LinearModel& lm, const std::vect
                           const linear::ModalOptions& opt) {
   using nlohmann::json;
   json j;
-  j["program"] = m.program == Program::FRATF1 ? "FRATF1" : "FRATX1";
+  j["program"] = std::string(m.vehicle->name());
   j["deck"] = m.input.source;
   j["fidelity"] = m.compat.fidelity == Fidelity::compat1981 ? "compat1981" : "documented";
   j["friction_sliders"] = lm.slipping ? "slipping" : "stuck";

@@ -23,16 +23,11 @@ namespace frate {
 
 namespace {
 
-// the vertical wheel-rail forces (Table 4-5 groups 4, 5; Table 5-7 groups 3, 4)
-std::vector<const Channel*> wheel_channels(Program program) {
-  const char* x1[] = {"4.1", "4.3", "5.1", "5.3"};
-  const char* f1[] = {"3.1", "3.3", "4.1", "4.3"};
-  std::vector<const Channel*> out;
-  for (const char* name : program == Program::FRATX1 ? x1 : f1) {
-    const Channel* ch = find_channel(program, name);
-    if (!ch) throw Error(fmt::format("the channel table lacks the wheel force {}", name));
-    out.push_back(ch);
-  }
+// the vertical wheel-rail forces of both trucks, F1, F3, F7, F9 in either vehicle
+std::vector<int> wheel_springs() {
+  std::vector<int> out;
+  for (int b = 0; b < 2; ++b)
+    for (TruckSpring s : {TruckSpring::wheel_left, TruckSpring::wheel_right}) out.push_back(Model::truck_spring(b, s));
   return out;
 }
 
@@ -56,10 +51,10 @@ void check_name(const Input& base, const Study& study, const std::string& group,
 }
 
 // the wheel loads at the static state (velocities zero, no excitation)
-std::vector<double> static_wheel_loads(const Model& model, const std::vector<const Channel*>& wheels) {
+std::vector<double> static_wheel_loads(const Model& model, const std::vector<int>& wheels) {
   const StaticFrame f = static_frame(model, static_equilibrium(model));
   std::vector<double> out;
-  for (const Channel* ch : wheels) out.push_back(ch->value(model, f.view()));
+  for (int k : wheels) out.push_back(f.force[static_cast<std::size_t>(k)]);
   return out;
 }
 
@@ -144,8 +139,8 @@ CaseRunner make_case_runner(const Input& base, const Study& study) {
   for (const std::string& name : study_channels(study)) channels.push_back(find_channel(base.program, name));
   for (const MetricSpec& m : study.metrics)
     if (m.kind == MetricSpec::Kind::min_wheel_load) wheels_needed = true;
-  std::vector<const Channel*> wheels;
-  if (wheels_needed) wheels = wheel_channels(base.program);
+  std::vector<int> wheels;
+  if (wheels_needed) wheels = wheel_springs();
   const CompatProfile profile = compat_profile(study.fidelity, base.program);
 
   // the criteria sets the margins come from, each read once, and where each margin is
@@ -186,10 +181,10 @@ CaseRunner make_case_runner(const Input& base, const Study& study) {
     }
     if (!wheels.empty()) {
       d.wheel_static = static_wheel_loads(model, wheels);
-      for (const Channel* ch : wheels) {
+      for (int k : wheels) {
         std::vector<double> v;
         for (const FrameView f : res.history)
-          if (in_window(f)) v.push_back(ch->value(model, f));
+          if (in_window(f)) v.push_back(f.force[static_cast<std::size_t>(k)]);
         d.wheel_loads.push_back(std::move(v));
       }
     }

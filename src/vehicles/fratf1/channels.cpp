@@ -1,6 +1,6 @@
 // The FRATF1 output channels of Table 5-7 (19 IPLOT groups of four curves;
 // IPLOT has 20 places, the 20th selects nothing). Kinematics as in
-// docs/model.md and reconstruction/FRATF1.md: roll dz = +x.phi, dx = -z.phi;
+// docs/model.md and shared/manual/reconstruction/FRATF1.md: roll dz = +x.phi, dx = -z.phi;
 // pitch dz = +y.theta; yaw dx = +y.alpha; B truck at y = +L/2; both trailers
 // face the B end. Flatcar response points are the modal locations 19..46 of
 // Table 5-8: Z pairs (left x = -R(9)/2, right +R(9)/2) at seven stations from

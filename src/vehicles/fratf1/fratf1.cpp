@@ -1,6 +1,6 @@
 // FRATF1 (Section 5): the flatcar with its modes, the two trucks (the one truck model),
 // the trailers' springs 13-28 and hitch roll moments, the ladings in the trailers.
-// Reconstruction FRATF1.md §3 (modal locations), §5 (kinematics), §6 (equations), §7.
+// shared/manual/reconstruction/FRATF1.md §3 (modal locations), §5 (kinematics), §6 (equations), §7.
 
 #include "vehicles/fratf1/fratf1.hpp"
 
@@ -420,5 +420,23 @@ PointMotion Fratf1::point_motion(const Model& m, std::string_view point, const F
     if (point == fmt::format("lading{}.attachment", i + 1)) return lading_attachment(m, i, f);
   throw Error(fmt::format("FRATF1 has no point '{}'", point));
 }
+
+namespace {
+// Table 5-7 gives the corners of ladings 1 and 4 only, and no carbody lateral acceleration
+constexpr ChannelRole criteria_roles[] = {
+    {"carbody_vertical_acc", "B", "18.4", "flatcar vertical acceleration over the B truck"},
+    {"carbody_vertical_acc", "A", "19.4", "flatcar vertical acceleration over the A truck"},
+    {"truck_vertical_acc", "B", "18.1", "truck B c.g. vertical acceleration"},
+    {"truck_vertical_acc", "A", "19.1", "truck A c.g. vertical acceleration"},
+    {"truck_lateral_acc", "B", "18.2", "truck B c.g. lateral acceleration"},
+    {"truck_lateral_acc", "A", "19.2", "truck A c.g. lateral acceleration"},
+    {"lading_corner_vertical_acc", "L1", "17.1", "lading 1 corner vertical acceleration", 1},
+    {"lading_corner_lateral_acc", "L1", "17.3", "lading 1 corner lateral acceleration", 1},
+    {"lading_corner_vertical_acc", "L4", "17.2", "lading 4 corner vertical acceleration", 4},
+    {"lading_corner_lateral_acc", "L4", "17.4", "lading 4 corner lateral acceleration", 4},
+};
+}  // namespace
+
+std::span<const ChannelRole> Fratf1::criteria_channels() const { return criteria_roles; }
 
 }  // namespace frate::vehicles

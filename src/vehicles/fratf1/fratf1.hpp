@@ -92,6 +92,7 @@ class Fratf1 final : public Vehicle {
   std::span<const int> separating_springs() const override;
   std::span<const Channel> channels() const override;
   std::span<const std::string_view> group_titles() const override;
+  std::span<const ChannelRole> criteria_channels() const override;
   std::span<const std::string_view> point_names() const override;
   PointMotion point_motion(const Model& m, std::string_view point, const FrameView& f) const override;
 

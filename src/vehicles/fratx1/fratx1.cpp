@@ -1,5 +1,5 @@
 // FRATX1's physics: kinematics -> forces (the elements) -> equations of motion.
-// Reconstruction FRATX1.md §5-§7, §14; the points are in fratx1.hpp.
+// shared/manual/reconstruction/FRATX1.md §5-§7, §14; the points are in fratx1.hpp.
 
 #include "vehicles/fratx1/fratx1.hpp"
 
@@ -281,5 +281,28 @@ PointMotion Fratx1::point_motion(const Model&, std::string_view point, const Fra
 std::span<const double> Fratx1::listed_mode_shape() const {
   return t_.coef;  // zeros without the mode, as the 1981 listing prints them
 }
+
+namespace {
+constexpr ChannelRole criteria_roles[] = {
+    {"carbody_vertical_acc", "B", "6.3", "carbody vertical acceleration over the B truck"},
+    {"carbody_vertical_acc", "A", "6.4", "carbody vertical acceleration over the A truck"},
+    {"carbody_lateral_acc", "B_bottom", "7.2", "carbody lateral acceleration, centre-plate plane at B"},
+    {"carbody_lateral_acc", "B_top", "7.3", "carbody lateral acceleration, top at B"},
+    {"carbody_lateral_acc", "A_top", "7.4", "carbody lateral acceleration, top at A"},
+    {"truck_vertical_acc", "B", "6.1", "truck B c.g. vertical acceleration"},
+    {"truck_vertical_acc", "A", "6.2", "truck A c.g. vertical acceleration"},
+    {"truck_lateral_acc", "B", "7.1", "truck B c.g. lateral acceleration"},
+    {"lading_corner_vertical_acc", "L1", "8.1", "lading 1 corner (BX, BY, BZ) vertical acceleration", 1},
+    {"lading_corner_lateral_acc", "L1", "9.1", "lading 1 corner (BX, BY, BZ) lateral acceleration", 1},
+    {"lading_corner_vertical_acc", "L2", "8.2", "lading 2 corner (BX, BY, BZ) vertical acceleration", 2},
+    {"lading_corner_lateral_acc", "L2", "9.2", "lading 2 corner (BX, BY, BZ) lateral acceleration", 2},
+    {"lading_corner_vertical_acc", "L3", "8.3", "lading 3 corner (BX, BY, BZ) vertical acceleration", 3},
+    {"lading_corner_lateral_acc", "L3", "9.3", "lading 3 corner (BX, BY, BZ) lateral acceleration", 3},
+    {"lading_corner_vertical_acc", "L4", "8.4", "lading 4 corner (BX, BY, BZ) vertical acceleration", 4},
+    {"lading_corner_lateral_acc", "L4", "9.4", "lading 4 corner (BX, BY, BZ) lateral acceleration", 4},
+};
+}  // namespace
+
+std::span<const ChannelRole> Fratx1::criteria_channels() const { return criteria_roles; }
 
 }  // namespace frate::vehicles

@@ -2,7 +2,7 @@
 // FRATX1 (Section 4): the boxcar. Two trucks, a rigid carbody with its first torsion
 // mode (Table 4-6), up to four ladings on the carbody. DOF layout in frate/model.hpp.
 //
-// Carbody points (reconstruction FRATX1.md §5, §6), each a linear form in the DOFs, so the
+// Carbody points (shared/manual/reconstruction/FRATX1.md §5, §6), each a linear form in the DOFs, so the
 // same function gives displacement, velocity or acceleration (Q reads the DOF's value,
 // η* is the modal value the springs see):
 //   centre plate   z = Z3 ± (L/2)θ + COEF(7|8)·η*
@@ -96,6 +96,7 @@ class Fratx1 final : public Vehicle {
   std::span<const int> separating_springs() const override;
   std::span<const Channel> channels() const override;
   std::span<const std::string_view> group_titles() const override;
+  std::span<const ChannelRole> criteria_channels() const override;
   std::span<const std::string_view> point_names() const override;
   PointMotion point_motion(const Model& m, std::string_view point, const FrameView& f) const override;
   std::span<const double> listed_mode_shape() const override;
