@@ -6,12 +6,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "frate/streaming.hpp"
 #include "frate/run_criteria.hpp"
 #include "frate/compat.hpp"
 #include "frate/errors.hpp"
@@ -80,6 +82,7 @@ const std::vector<std::string> k_run_outputs = {"listing.txt", "timehistory.csv"
 
 // frate run --track FILE --speed-mph V: the deck's EXCIT track variables (docs/track.md)
 struct TrackOptions {
+  bool stream = false;  // --stream: the time history to timehistory.csv as the run goes
   std::string file;
   std::optional<double> speed_mph;
   bool every_step = false;
@@ -147,6 +150,9 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
   std::optional<frate::Model> model;
   std::optional<frate::criteria::CriteriaEvaluator> evaluator;
   std::optional<frate::criteria::CriteriaFeed> feed;
+  std::optional<frate::AtomicFile> stream_csv;
+  std::optional<frate::StreamingHistory> streamer;
+  frate::ObserverList observers;
   try {
     model.emplace(frate::build_model(input, profile));
     frate::RunOptions options = frate::run_options(input);
@@ -161,12 +167,19 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
                                             n.history + n.debug, frate::max_stored_frames));
     }
     options.cancel = frate::cli::interrupt_flag();
+    if (track.stream) {  // rows as the run goes; no history frame is kept in memory
+      stream_csv.emplace(out / "timehistory.csv");
+      streamer.emplace(*model, options, frate::selected_channels(input), stream_csv->stream());
+      observers.add(&*streamer);
+      options.store_from_s = std::numeric_limits<double>::infinity();
+    }
     if (criteria_set) {  // judged on every step, as the run goes
       evaluator.emplace(*criteria_set, *model, model->deltat, frate::criteria::implied_speed_ft_per_s(*model));
       evaluator->judge_from(input.contrl.startm);
       feed.emplace(*evaluator);
-      options.observer = &*feed;
+      observers.add(&*feed);
     }
+    if (!observers.empty()) options.observer = &observers;
     results = frate::run(*model, options);
   } catch (const frate::NumericalError& e) {
     if (!out_dir.empty()) {
@@ -179,9 +192,13 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
   }
 
   const auto channels = frate::selected_channels(input);
-  const frate::TimeHistory th = frate::tabulate(*model, results, channels);
+  const frate::TimeHistory th = streamer ? streamer->statistics() : frate::tabulate(*model, results, channels);
   std::string body = frate::run_listing(*model, results);
-  if (!results.failure) body += frate::printer_plots(input, th);
+  if (streamer)
+    body += fmt::format("\nTIME HISTORY STREAMED TO timehistory.csv: {} ROWS; THE PRINTER PLOTS ARE LEFT OUT\n",
+                        streamer->rows());
+  else if (!results.failure)
+    body += frate::printer_plots(input, th);
   int criteria_failures = 0;
   if (evaluator && !results.failure) {
     frate::criteria::CriteriaReport rep = evaluator->finish();
@@ -192,21 +209,28 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
 
   if (!out_dir.empty()) {
     // each file whole or absent; summary.json last
-    {
+    if (stream_csv) {
+      stream_csv->commit();  // whole rows, up to the last accepted frame
+    } else {
       frate::AtomicFile csv(out / "timehistory.csv");
       frate::write_csv(th, csv.stream());
       csv.commit();
     }
     frate::write_file_atomically(out / "listing.txt", head + body);
     std::vector<std::string> pics;
-    if (frate::have_pictures() && !th.t.empty())
+    if (frate::have_pictures() && !th.t.empty() && !streamer)
       pics = frate::write_group_pictures(input, th, (out / "plots").string());
     else if (!th.t.empty() && !quiet)
       std::cerr << "frate: no plots/: " << frate::pictures_unavailable_reason() << '\n';
-    write_summary(out, frate::summary_json(input, profile, results, th), status);
+    nlohmann::json summary = frate::summary_json(input, profile, results, th);
+    if (streamer) {
+      summary["run"]["stored_frames"] = streamer->rows();
+      summary["run"]["streamed"] = true;
+    }
+    write_summary(out, std::move(summary), status);
     if (!quiet) {
       std::cout << fmt::format("wrote {}/listing.txt, timehistory.csv ({} rows, {} channels), summary.json",
-                               out_dir, th.t.size(), th.series.size());
+                               out_dir, streamer ? streamer->rows() : th.t.size(), th.series.size());
       if (!pics.empty()) std::cout << fmt::format(", plots/ ({} PNG + SVG)", pics.size());
       std::cout << '\n';
     }
@@ -222,7 +246,7 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
   if (results.interrupted) {
     std::cerr << fmt::format("frate: interrupted by {} at t = {:.4f} s; the outputs hold the run up to then{}\n",
                              frate::cli::interrupt_signal() == SIGTERM ? "SIGTERM" : "SIGINT",
-                             th.t.empty() ? 0.0 : th.t.back(),
+                             streamer ? streamer->last_t() : th.t.empty() ? 0.0 : th.t.back(),
                              out_dir.empty() ? "" : " (summary.json says \"interrupted\")");
     return frate::cli::interrupted_exit_code();
   }
@@ -260,6 +284,10 @@ int main(int argc, char** argv) {
   run->add_option("--track", track_opts.file, "run on this track geometry file (EXCIT TRACK, docs/track.md)")
       ->check(CLI::ExistingFile);
   run->add_option("--speed-mph", track_opts.speed_mph, "train speed on the track, mph (EXCIT TSPEED)");
+  run->add_flag("--stream", track_opts.stream,
+                "write timehistory.csv as the run goes and keep no history in memory (long routes); "
+                "the listing then leaves out the printer plots, and no plots/ are drawn")
+      ->needs(run->get_option("--out"));
   run->add_flag("--every-step", track_opts.every_step,
                 "store and write every integration step (timehistory.csv at the integration rate), not IPRINT's");
   CriteriaOptions criteria_opts;

@@ -46,6 +46,9 @@ struct TimeHistory {
 TimeHistory tabulate(const Model& model, const Results& results,
                      const std::vector<const Channel*>& channels);
 
+/// A channel's CSV column, "<key>_<unit>".
+std::string csv_column_name(const Channel& ch);
+
 /// CSV: a header "time_s,<key>_<unit>..." then one row per stored frame.
 void write_csv(const TimeHistory& th, std::ostream& out);
 

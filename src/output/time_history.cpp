@@ -37,15 +37,11 @@ TimeHistory tabulate(const Model& model, const Results& results,
   return th;
 }
 
-namespace {
-std::string column_name(const Channel& ch) {
-  return fmt::format("{}_{}", ch.key, ch.unit);
-}
-}  // namespace
+std::string csv_column_name(const Channel& ch) { return fmt::format("{}_{}", ch.key, ch.unit); }
 
 void write_csv(const TimeHistory& th, std::ostream& out) {
   out << "time_s";
-  for (const ChannelSeries& s : th.series) out << ',' << column_name(*s.channel);
+  for (const ChannelSeries& s : th.series) out << ',' << csv_column_name(*s.channel);
   out << '\n';
   for (std::size_t i = 0; i < th.t.size(); ++i) {
     out << fmt::format("{:.6f}", th.t[i]);
