@@ -105,10 +105,15 @@ class FrameBlock {
   std::vector<double> t_, state_, rates_, forces_, inputs_;
 };
 
-/// A spring that first went to zero force (Section 3.3.6).
+/// A spring that went to zero force (Section 3.3.6), or a centre plate that lifted in roll.
 struct Separation {
-  int spring = 0;     // spring number, 1-based as in Section 4.1
+  enum class Kind {
+    spring,             // the spring's force went to zero (a wheel off its rail, ...)
+    centre_plate_lift,  // the roll moment F6 | F12 reached MCPL: the centre plate tips on its rim
+  };
+  int spring = 0;     // spring number, 1-based as in Section 4.1 (6 or 12 for a lift)
   double t = 0.0;     // s
+  Kind kind = Kind::spring;
 };
 
 /// A named initial deflection, printed as in Figure 4.6 / 5.6 ("Z(1)", "THETA").

@@ -7,6 +7,7 @@
 // array (CompatProfile::first_step_uses_initial_forces) is applied at construction.
 // Nothing is allocated after construction.
 
+#include <array>
 #include <atomic>
 #include <optional>
 #include <vector>
@@ -48,7 +49,8 @@ class Simulator {
   /// Set once the state or its rate stopped being finite or bounded: time, DOF, value.
   const std::optional<Failure>& failure() const { return failure_; }
   /// Springs that went to zero force, in time order (the first 100), including those
-  /// already separated at the static state (listed at the first step).
+  /// already separated at the static state (listed at the first step), and centre plates
+  /// that lifted in roll (Separation::Kind::centre_plate_lift).
   const std::vector<Separation>& separations() const { return separations_; }
 
   static constexpr int max_separations = 100;
@@ -66,6 +68,7 @@ class Simulator {
   Memory eval_mem_;                        // the memory the stages see (lag advances per evaluation)
   std::vector<int> sep_springs_;           // this model's separating springs (force indices)
   std::vector<double> prev_force_;         // their forces at the last accepted state
+  std::array<bool, 2> lifted_{};           // centre plate B, A at its roll limit MCPL
   std::vector<Separation> separations_;
   std::optional<Failure> failure_;
   double blowup_limit_;

@@ -80,7 +80,7 @@ class Result:
     @property
     def steps(self) -> int: ...
     @property
-    def separations(self) -> List[Tuple[int, float]]: ...  # (spring, t)
+    def separations(self) -> List[Tuple[int, float, str]]: ...  # (spring, t, kind)
     @property
     def initial_deflections(self) -> Dict[str, float]: ...
     def channels(self) -> List[Dict[str, Any]]:

@@ -374,9 +374,11 @@ PYBIND11_MODULE(_frate, m) {
       .def_property_readonly("separations", [](const Result& r) {
         py::list out;
         for (const frate::Separation& s : r.run->results.separations)
-          out.append(py::make_tuple(s.spring, s.t));
+          out.append(py::make_tuple(s.spring, s.t,
+                                    s.kind == frate::Separation::Kind::spring ? "spring_force_zero" : "centre_plate_lift"));
         return out;
-      }, "(spring, t) of each spring that first went to zero force (the first 100)")
+      }, "(spring, t, kind) of each spring that went to zero force and each centre plate that lifted in roll "
+         "(kind 'spring_force_zero' or 'centre_plate_lift'; the first 100)")
       .def_property_readonly("initial_deflections", [](const Result& r) {
         py::dict out;
         for (const frate::InitialDeflection& d : r.run->results.initial_deflections) out[py::str(d.name)] = d.value;

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "vehicles/common/core.hpp"
+
 namespace frate {
 
 namespace {
@@ -83,11 +85,20 @@ void Simulator::evaluate_accepted(double t) {
 }
 
 void Simulator::log_separations(bool) {
+  const bool room = static_cast<int>(separations_.size()) < max_separations;
   for (std::size_t j = 0; j < sep_springs_.size(); ++j) {
     const double f = ws_.force[static_cast<std::size_t>(sep_springs_[j])];
-    if (prev_force_[j] > 0.0 && f == 0.0 && static_cast<int>(separations_.size()) < max_separations)
-      separations_.push_back({sep_springs_[j] + 1, s_.t});
+    if (prev_force_[j] > 0.0 && f == 0.0 && room) separations_.push_back({sep_springs_[j] + 1, s_.t});
     prev_force_[j] = f;
+  }
+  // the roll moment at its limit MCPL (elements::TruckRoll): the centre plate lifts on one side
+  for (int b = 0; b < 2; ++b) {
+    const double mcpl = m_.vehicle->common().truck[b].roll.mcpl;
+    const int k = Model::truck_spring(b, TruckSpring::roll);
+    const bool at_limit = mcpl > 0.0 && std::abs(ws_.force[static_cast<std::size_t>(k)]) >= mcpl;
+    if (at_limit && !lifted_[b] && static_cast<int>(separations_.size()) < max_separations)
+      separations_.push_back({k + 1, s_.t, Separation::Kind::centre_plate_lift});
+    lifted_[b] = at_limit;
   }
 }
 

@@ -81,11 +81,19 @@ void deflections(std::string& out, const Results& r) {
 }
 
 void separations(std::string& out, const Results& r) {
-  if (r.separations.empty()) return;
-  out += "SEPARATIONS (SPRING FORCES RESET TO ZERO), FIRST 100\n\n";
-  out += "SPRING      TIME (SEC)\n";
-  for (const auto& s : r.separations) out += fmt::format("{:>6}      {}\n", s.spring, time_str(s.t));
-  out += "\n";
+  using Kind = Separation::Kind;
+  auto table = [&](Kind kind, const char* title, const char* head) {
+    bool any = false;
+    for (const auto& s : r.separations) any |= s.kind == kind;
+    if (!any) return;
+    out += title;
+    out += head;
+    for (const auto& s : r.separations)
+      if (s.kind == kind) out += fmt::format("{:>6}      {}\n", s.spring, time_str(s.t));
+    out += "\n";
+  };
+  table(Kind::spring, "SEPARATIONS (SPRING FORCES RESET TO ZERO), FIRST 100\n\n", "SPRING      TIME (SEC)\n");
+  table(Kind::centre_plate_lift, "CENTRE PLATE LIFT IN ROLL (ROLL MOMENT AT MCPL)\n\n", "SPRING      TIME (SEC)\n");
 }
 
 void debug_block(std::string& out, const Model& m, const FrameView& f) {

@@ -72,7 +72,10 @@ nlohmann::json summary_json(const Input& input, const CompatProfile& profile,
   for (const InitialDeflection& d : results.initial_deflections) defl[d.name] = d.value;
   j["initial_deflections"] = defl;
   json seps = json::array();
-  for (const Separation& s : results.separations) seps.push_back({{"spring", s.spring}, {"t_s", s.t}});
+  for (const Separation& s : results.separations)
+    seps.push_back({{"spring", s.spring},
+                    {"t_s", s.t},
+                    {"kind", s.kind == Separation::Kind::spring ? "spring_force_zero" : "centre_plate_lift"}});
   j["separations"] = seps;
   if (results.failure) {
     j["failure"] = {{"t_s", results.failure->t}, {"dof", results.failure->dof},

@@ -169,7 +169,8 @@ CaseRunner make_case_runner(const Input& base, const Study& study) {
     if (res.failure) throw NumericalError(res.failure->t, res.failure->dof, res.failure->message);
 
     RunDigest d;
-    d.separations = static_cast<int>(res.separations.size());
+    d.separations = static_cast<int>(std::count_if(res.separations.begin(), res.separations.end(),
+                                                   [](const Separation& s) { return s.kind == Separation::Kind::spring; }));
     const double t0 = in.contrl.startm - 1e-9, t1 = in.contrl.stoptm + 1e-9;
     auto in_window = [&](const FrameView& f) { return f.t >= t0 && f.t <= t1; };
     for (const Channel* ch : channels) {

@@ -132,7 +132,11 @@ TEST(EngineSeparation, LargeRollInputLiftsAWheelAndIsListed) {
   const Results r = run(m, run_options(in));
   ASSERT_FALSE(r.failure.has_value());
   ASSERT_FALSE(r.separations.empty());
-  const int first = r.separations.front().spring;
+  // the first spring to separate (centre plate lifts in roll are listed too, as their own kind)
+  const auto sep = std::find_if(r.separations.begin(), r.separations.end(),
+                                [](const Separation& s) { return s.kind == Separation::Kind::spring; });
+  ASSERT_NE(sep, r.separations.end());
+  const int first = sep->spring;
   EXPECT_TRUE(first == 1 || first == 3 || first == 7 || first == 9 || first == 4 || first == 10);
   const std::string listing = run_listing(m, r);
   EXPECT_NE(listing.find("SEPARATIONS"), std::string::npos);
@@ -221,6 +225,15 @@ TEST(EngineRocking, SideBearingContactAndCentrePlateLiftStayBounded) {
     }
     EXPECT_TRUE(contact) << fidelity_name(fid);
     EXPECT_TRUE(lifted) << fidelity_name(fid);
+    // the lift is listed as its own kind, at the first frame where F6 reaches MCPL
+    double first_lift = -1.0;
+    for (const FrameView f : r.history)
+      if (first_lift < 0.0 && std::abs(f.force[5]) >= mcpl) first_lift = f.t;
+    const auto lift = std::find_if(r.separations.begin(), r.separations.end(), [](const Separation& s) {
+      return s.kind == Separation::Kind::centre_plate_lift && s.spring == 6;
+    });
+    ASSERT_NE(lift, r.separations.end()) << fidelity_name(fid);
+    EXPECT_DOUBLE_EQ(lift->t, first_lift) << fidelity_name(fid);
   }
 }
 
@@ -278,6 +291,28 @@ TEST(EngineEnergy, Fratf1DampersOnlyDissipate) {
   const auto r = fratf1_energy_run(true, 0.001, 1.0);
   EXPECT_LT(r[2], -0.5 * r[1]);   // most of the kick is gone after 1 s
   EXPECT_LT(r[0], 1e-6 * r[1]);   // and the energy never rose on the way
+}
+
+}  // namespace
+}  // namespace frate
+
+namespace frate {
+namespace {
+
+// Section 3.3.6 "spring forces reset to zero": a spring already separated at the start
+// (the empty flatcar's left B wheel, unloaded by the RECSIN step of DIN/2 at t = 0) is
+// listed at the first step
+TEST(EngineSeparation, ASpringSeparatedAtTheStartIsListedAtTheFirstStep) {
+  Input in = read_input(FRATE_SOURCE_DIR "/examples/fradf1_nmas3.nml");
+  in.contrl.stoptm = 0.02;
+  const Model m = build_model(in, compat_profile(Fidelity::documented, Program::FRATF1));
+  const Results r = run(m, run_options(in));
+  ASSERT_FALSE(r.debug.empty());
+  EXPECT_EQ(r.debug[0].force[0], 0.0);  // F1 at t = 0
+  ASSERT_FALSE(r.separations.empty());
+  EXPECT_EQ(r.separations[0].spring, 1);
+  EXPECT_DOUBLE_EQ(r.separations[0].t, m.deltat);
+  EXPECT_EQ(r.separations[0].kind, Separation::Kind::spring);
 }
 
 }  // namespace

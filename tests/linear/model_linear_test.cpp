@@ -241,7 +241,9 @@ TEST(LinearModel, WheelLiftTimesLieWithinTheRk4Step) {
                                           {"DIN=.500,", "DIN=1.00,"}}));
   frate::RunOptions o = frate::run_options(m.input);
   o.debug_frames = false;
-  const frate::Results rk = frate::run(m, o);
+  frate::Results rk = frate::run(m, o);
+  // the springs' separations (centre plate lifts in roll are events of their own kind)
+  std::erase_if(rk.separations, [](const frate::Separation& s) { return s.kind != frate::Separation::Kind::spring; });
   frate::linear::DenseOptions d;
   d.abs_tol = d.rel_tol = 1e-9;
   const frate::ReferenceRun ref = frate::reference_run(m, o, d);
