@@ -56,31 +56,34 @@ file(GLOB_RECURSE FRATE_LIB_SOURCES CONFIGURE_DEPENDS
 add_library(frate_lib STATIC ${FRATE_LIB_SOURCES})
 add_library(frate::frate ALIAS frate_lib)
 set_target_properties(frate_lib PROPERTIES OUTPUT_NAME frate EXPORT_NAME frate POSITION_INDEPENDENT_CODE ON)
-target_include_directories(frate_lib
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
-         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE src)
-target_compile_options(frate_lib PRIVATE ${FRATE_WARNINGS})
-target_link_libraries(frate_lib
-  PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen  # frate/linear_model.hpp hands out Eigen matrices
-  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> ${CMAKE_DL_LIBS}
-    ${FRATE_FFTW3} $<BUILD_INTERFACE:Boost::headers>)
-target_include_directories(frate_lib SYSTEM PRIVATE ${FFTW3_INCLUDE_DIRS})
-target_compile_definitions(frate_lib PRIVATE
-  FRATE_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}" FRATE_PLUGIN_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
-  FRATE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/frate")
-if(TOMLPP_INCLUDE_DIR)
-  target_include_directories(frate_lib SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR})
-  target_compile_definitions(frate_lib PRIVATE FRATE_HAVE_TOML=1 TOML_HEADER_ONLY=1)
-endif()
 # safety criteria (issue 13): liquid-dsp designs the Butterworth filters; Debian's
 # libliquid-dev ships no pkg-config file
 find_path(LIQUID_INCLUDE_DIR liquid/liquid.h REQUIRED)
 # the archive when there is one (position-independent in Debian): no libliquid.so at start
 find_library(LIQUID_LIBRARY NAMES libliquid.a liquid REQUIRED)
-target_include_directories(frate_lib SYSTEM PRIVATE ${LIQUID_INCLUDE_DIR})
-target_link_libraries(frate_lib PRIVATE ${LIQUID_LIBRARY})
-target_compile_definitions(frate_lib PRIVATE FRATE_CRITERIA_DIR="${CMAKE_SOURCE_DIR}/criteria")
+
+# what the library's sources need, for frate_lib and for the instrumented fuzz objects
+function(frate_library_settings target)
+  target_include_directories(${target}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${target}
+    PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen  # frate/linear_model.hpp hands out Eigen matrices
+    PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> ${CMAKE_DL_LIBS}
+      ${FRATE_FFTW3} $<BUILD_INTERFACE:Boost::headers> ${LIQUID_LIBRARY})
+  target_include_directories(${target} SYSTEM PRIVATE ${FFTW3_INCLUDE_DIRS} ${LIQUID_INCLUDE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    FRATE_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}" FRATE_PLUGIN_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
+    FRATE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/frate"
+    FRATE_CRITERIA_DIR="${CMAKE_SOURCE_DIR}/criteria")
+  if(TOMLPP_INCLUDE_DIR)
+    target_include_directories(${target} SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR})
+    target_compile_definitions(${target} PRIVATE FRATE_HAVE_TOML=1 TOML_HEADER_ONLY=1)
+  endif()
+endfunction()
+frate_library_settings(frate_lib)
+target_compile_options(frate_lib PRIVATE ${FRATE_WARNINGS})
 
 # pictures: PLplot lives only in this plugin, loaded by dlopen when a picture is written
 if(PLPLOT_FOUND)
@@ -184,9 +187,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND EXISTS ${CMAKE_SOURCE_DIR}/fuzz/fuz
   # the reader's sources are compiled into the target itself, so that libFuzzer
   # sees their coverage and ASan checks them, while frate_lib stays uninstrumented
   file(GLOB FRATE_READER_SOURCES CONFIGURE_DEPENDS
-    src/namelist/*.cpp src/input/*.cpp src/output/input_listing.cpp src/output/schedule.cpp src/core/*.cpp)
+    src/namelist/*.cpp src/input/*.cpp src/output/schedule.cpp src/core/*.cpp)
   add_executable(fuzz_namelist fuzz/fuzz_namelist.cpp ${FRATE_READER_SOURCES})
-  target_include_directories(fuzz_namelist PRIVATE include src)
+  target_include_directories(fuzz_namelist PRIVATE include src ${CMAKE_BINARY_DIR}/include)
   target_compile_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   target_link_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_namelist PRIVATE fmt::fmt)
@@ -194,24 +197,15 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND EXISTS ${CMAKE_SOURCE_DIR}/fuzz/fuz
   # the study reader and deck -> model -> short run (issue 15): the whole
   # library compiled once, instrumented, into an object library both link
   add_library(frate_fuzz_objs OBJECT ${FRATE_LIB_SOURCES})
-  target_include_directories(frate_fuzz_objs PUBLIC include PRIVATE src)
+  frate_library_settings(frate_fuzz_objs)
   target_compile_options(frate_fuzz_objs PUBLIC -fsanitize=fuzzer-no-link,address,undefined
     -fno-sanitize-recover=undefined)
-  target_compile_definitions(frate_fuzz_objs PRIVATE FRATE_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(frate_fuzz_objs PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
-  if(TOMLPP_FOUND)
-    target_link_libraries(frate_fuzz_objs PUBLIC PkgConfig::TOMLPP)
-    target_compile_definitions(frate_fuzz_objs PUBLIC FRATE_HAVE_TOML=1)
-  endif()
   foreach(t fuzz_study fuzz_run)
     add_executable(${t} fuzz/${t}.cpp)
     target_include_directories(${t} PRIVATE include src)
     target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(${t} PRIVATE frate_fuzz_objs)
-    if(TOMLPP_FOUND)
-      target_link_libraries(${t} PRIVATE PkgConfig::TOMLPP)
-    endif()
   endforeach()
 endif()
 

@@ -135,6 +135,9 @@ Results run(const Input& input, const CompatProfile& compat, const RunOptions& o
 /// The same with an already built model.
 Results run(const Model& model, const RunOptions& options);
 
+/// The schedule's window test: t in [from, to] to within 1e-9 s (step·DELTAT round-off).
+inline bool in_window(double t, double from, double to) { return t >= from - 1e-9 && t <= to + 1e-9; }
+
 /// Frames a run may keep in memory (history + DEBUG).
 inline constexpr long max_stored_frames = 2'000'000;
 

@@ -14,10 +14,6 @@ namespace frate {
 
 namespace {
 
-constexpr double time_eps = 1e-9;
-
-bool in_window(double t, double from, double to) { return t >= from - time_eps && t <= to + time_eps; }
-
 /// Stores the frames the options ask for.
 class Recorder final : public StepObserver {
  public:
@@ -50,17 +46,6 @@ std::vector<std::string> column_names(const Model& m, const char* vel, const cha
 }
 
 }  // namespace
-
-StoredFrames stored_frames(long n_steps, double deltat, const RunOptions& o) {
-  StoredFrames n;
-  const long every = o.print_every_steps > 0 ? o.print_every_steps : 1;
-  for (long i = 0; i <= n_steps; ++i) {
-    const double t = static_cast<double>(i) * deltat;
-    if (i % every == 0 && in_window(t, o.store_from_s, o.store_to_s)) ++n.history;
-    if (o.debug_frames && in_window(t, o.debug_from_s, o.debug_to_s)) ++n.debug;
-  }
-  return n;
-}
 
 Results run(const Input& input, const CompatProfile& compat, const RunOptions& options) {
   const Model m = build_model(input, compat);

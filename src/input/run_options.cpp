@@ -11,6 +11,18 @@
 
 namespace frate {
 
+
+StoredFrames stored_frames(long n_steps, double deltat, const RunOptions& o) {
+  StoredFrames n;
+  const long every = o.print_every_steps > 0 ? o.print_every_steps : 1;
+  for (long i = 0; i <= n_steps; ++i) {
+    const double t = static_cast<double>(i) * deltat;
+    if (i % every == 0 && in_window(t, o.store_from_s, o.store_to_s)) ++n.history;
+    if (o.debug_frames && in_window(t, o.debug_from_s, o.debug_to_s)) ++n.debug;
+  }
+  return n;
+}
+
 RunOptions run_options(const Input& in) {
   RunOptions o;
   o.print_every_steps = print_interval_steps(in);

@@ -205,11 +205,10 @@ ReferenceRun reference_run(const Model& m, const RunOptions& o, const linear::De
   const int n = m.n_state();
   const double h = m.deltat;
   const int every = o.print_every_steps > 0 ? o.print_every_steps : 1;
-  constexpr double time_eps = 1e-9;
   std::vector<double> times;
   for (long i = 0; i <= m.n_steps; ++i) {
     const double t = static_cast<double>(i) * h;
-    if (i % every == 0 && t >= o.store_from_s - time_eps && t <= o.store_to_s + time_eps) times.push_back(t);
+    if (i % every == 0 && in_window(t, o.store_from_s, o.store_to_s)) times.push_back(t);
   }
   res.history = FrameBlock(n, m.n_force);
   res.history.reserve(times.size());

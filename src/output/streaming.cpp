@@ -9,10 +9,6 @@
 
 namespace frate {
 
-namespace {
-constexpr double time_eps = 1e-9;  // the schedule's window test, as run() stores frames
-}  // namespace
-
 StreamingHistory::StreamingHistory(const Model& m, const RunOptions& schedule, std::vector<const Channel*> channels,
                                    std::ostream& csv)
     : m_(m), o_(schedule), channels_(std::move(channels)), csv_(csv) {
@@ -29,7 +25,7 @@ StreamingHistory::StreamingHistory(const Model& m, const RunOptions& schedule, s
 
 void StreamingHistory::on_frame(long step, const FrameView& f) {
   const long every = o_.print_every_steps > 0 ? o_.print_every_steps : 1;
-  if (step % every != 0 || f.t < o_.store_from_s - time_eps || f.t > o_.store_to_s + time_eps) return;
+  if (step % every != 0 || !in_window(f.t, o_.store_from_s, o_.store_to_s)) return;
   csv_ << fmt::format("{:.6f}", f.t);
   for (std::size_t c = 0; c < channels_.size(); ++c) {
     const double v = channels_[c]->value(m_, f);
