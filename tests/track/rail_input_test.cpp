@@ -10,6 +10,9 @@
 
 #include <fmt/format.h>
 
+#include "frate/run.hpp"
+#include "frate/run_options.hpp"
+#include "frate/channels.hpp"
 #include "frate/errors.hpp"
 #include "frate/track.hpp"
 #include "frate/track_geometry.hpp"
@@ -209,6 +212,42 @@ TEST(TrackRailInput, JointedTrackFileMatchesRecsinBLeading) {
   const Deviation d = compare(recsin, track);
   EXPECT_LT(d.zi, 0.008);  // 0.74 %: the cusps fall between samples
   EXPECT_LT(d.zid, 0.19);
+  std::filesystem::remove_all(dir);
+}
+
+// the equivalence: the whole FRATX1 example run (documented model, 16 mph, SHAPE
+// = 1) on a geometry file of the jointed track sampled at 0.5 ft against the RECSIN run.
+// Every displacement, angle and force channel is within 0.5 % relative RMS; the
+// acceleration channels (g) are not: the joints' cusps are slope jumps that a smooth
+// interpolant rounds, and the trucks' accelerations see that (up to 29 %, truck A vertical)
+TEST(TrackRailInput, AJointedTrackFileRunsAsRecsinDoes) {
+  Input recsin = fradx1();
+  apply_jointed_track(recsin, JointedTrack{16.0, 39.0, Joints::staggered});
+  const auto dir = temp_dir();
+  write_jointed(dir / "jointed.csv", recsin.excit.din, 0.0, 39.0, 600.0, 0.5);
+  Input track = fradx1();
+  track.excit.track = "jointed.csv";
+  track.source = (dir / "deck.nml").string();
+  track.excit.tspeed = 16.0;
+  track.excit.bfront = false;
+  const CompatProfile cp = compat_profile(Fidelity::documented, Program::FRATX1);
+  const Model a = build_model(recsin, cp), b = build_model(track, cp);
+  const Results ra = run(a, run_options(recsin)), rb = run(b, run_options(track));
+  ASSERT_FALSE(ra.failure || rb.failure);
+  ASSERT_EQ(ra.history.size(), rb.history.size());
+  int compared = 0;
+  for (const Channel& ch : all_channels(Program::FRATX1)) {
+    double e2 = 0.0, r2 = 0.0;
+    for (std::size_t i = 0; i < ra.history.size(); ++i) {
+      const double x = ch.value(a, ra.history[i]), y = ch.value(b, rb.history[i]);
+      e2 += (x - y) * (x - y);
+      r2 += x * x;
+    }
+    if (r2 == 0.0) continue;  // an input the example leaves at zero
+    EXPECT_LT(std::sqrt(e2 / r2), ch.unit == "g" ? 0.30 : 0.005) << ch.key;
+    ++compared;
+  }
+  EXPECT_GT(compared, 50);
   std::filesystem::remove_all(dir);
 }
 
