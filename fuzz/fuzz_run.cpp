@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "frate/run_options.hpp"
 #include "frate/compat.hpp"
 #include "frate/errors.hpp"
 #include "frate/input.hpp"
@@ -28,9 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     frate::validate(in);
     for (const frate::Fidelity fid : {frate::Fidelity::documented, frate::Fidelity::compat1981}) {
       const frate::Model model = frate::build_model(in, frate::compat_profile(fid, in.program));
-      frate::RunOptions o = frate::default_run_options(in);
-      o.print_every_steps = frate::print_interval_steps(in);
-      (void)frate::run(model, o);
+      (void)frate::run(model, frate::run_options(in));
     }
   } catch (const frate::Error&) {
     // a clean rejection, or a run that failed numerically
