@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "core/ascii.hpp"
 #include "frate/criteria.hpp"
 
 #if defined(FRATE_HAVE_TOML)
@@ -186,6 +187,7 @@ Criterion parse_criterion(const Reader& rd, const toml::table& t, std::size_t in
 CriteriaSet parse_criteria(std::string_view text, const std::string& file_name) {
   Reader rd{file_name};
   toml::table root;
+  require_ascii(text, file_name);
   try {
     root = toml::parse(text, file_name);
   } catch (const toml::parse_error& e) {

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 
+#include "core/ascii.hpp"
 #include "frate/atomic_file.hpp"
 #include "frate/criteria.hpp"
 #include "frate/errors.hpp"
@@ -360,6 +361,7 @@ Statistic parse_statistic(const Reader& rd, const toml::node& n) {
 Study parse_study(std::string_view text, const std::string& file_name) {
   Reader rd{file_name};
   toml::table root;
+  require_ascii(text, file_name);
   try {
     root = toml::parse(text, file_name);
   } catch (const toml::parse_error& e) {

@@ -233,3 +233,18 @@ TEST(SweepStudy, NoVariablesIsOneCase) {
 
 }  // namespace
 }  // namespace frate
+
+namespace {
+
+// toml++ 3.3 reaches an unreachable branch on some non-ASCII whitespace (fuzz_study found
+// it): study files are read as ASCII, and the first other byte is named by line and column
+TEST(StudyFile, ANonAsciiByteIsAnErrorAtItsLineAndColumn) {
+  try {
+    (void)frate::parse_study("[set]\nSTOPTM = 1.0\n# speed \xe1\x9a\x80 note\n", "s.toml");
+    FAIL() << "expected an InputError";
+  } catch (const frate::InputError& e) {
+    EXPECT_STREQ(e.what(), "s.toml:3:9: byte 0xE1 is not ASCII text: study and criteria files are read as ASCII");
+  }
+}
+
+}  // namespace
