@@ -88,8 +88,17 @@ void derivatives(const Model& m, const Memory& mem, double t, const double* y, d
 void derivatives_from_forces(const Model& m, const double* y, const double* force,
                              const double* creep, double* dydt);
 
-/// The rail sample at t into ws.rail (cached per t; zero in statics mode).
-void rail_inputs(const Model& m, double t, Workspace& ws);
+/// The rail sample at t into ws.rail (cached per t; zero in statics mode). Inline: every
+/// derivative evaluation calls it.
+inline void rail_inputs(const Model& m, double t, Workspace& ws) {
+  if (ws.statics) {
+    ws.rail = RailSample{};
+    ws.cached_t = -1e300;
+  } else if (t != ws.cached_t) {
+    m.rail->evaluate(t, ws.rail);
+    ws.cached_t = t;
+  }
+}
 
 /// The static state: the vehicle's closed form when compat.closed_form_statics, else
 /// Newton on the accelerations with velocities zero and no rail input. Sets the slip

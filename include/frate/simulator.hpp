@@ -69,6 +69,7 @@ class Simulator {
   std::vector<int> sep_springs_;           // this model's separating springs (force indices)
   std::vector<double> prev_force_;         // their forces at the last accepted state
   std::array<bool, 2> lifted_{};           // centre plate B, A at its roll limit MCPL
+  std::array<double, 2> mcpl_{};           // MCPL of trucks B, A, in.lb
   std::vector<Separation> separations_;
   std::optional<Failure> failure_;
   double blowup_limit_;

@@ -7,16 +7,6 @@ namespace frate {
 
 Workspace::Workspace(const Model& m) : force(static_cast<std::size_t>(m.n_force), 0.0) {}
 
-void rail_inputs(const Model& m, double t, Workspace& ws) {
-  if (ws.statics) {
-    ws.rail = RailSample{};
-    ws.cached_t = -1e300;
-  } else if (t != ws.cached_t) {
-    m.rail->evaluate(t, ws.rail);
-    ws.cached_t = t;
-  }
-}
-
 void derivatives(const Model& m, const Memory& mem, double t, const double* y, double* dydt, Workspace& ws) {
   m.vehicle->derivatives(m, mem, t, y, dydt, ws);
 }

@@ -52,6 +52,7 @@ Simulator::Simulator(const Model& model, State initial, double blowup_limit)
       rk4_(static_cast<std::size_t>(model.n_state())),
       blowup_limit_(blowup_limit) {
   for (int k : m_.vehicle->separating_springs()) sep_springs_.push_back(k);
+  for (int b = 0; b < 2; ++b) mcpl_[b] = m_.vehicle->common().truck[b].roll.mcpl;
   prev_force_.assign(sep_springs_.size(), 0.0);
   separations_.reserve(max_separations);
   eval_mem_ = s_.memory();
@@ -93,7 +94,7 @@ void Simulator::log_separations(bool) {
   }
   // the roll moment at its limit MCPL (elements::TruckRoll): the centre plate lifts on one side
   for (int b = 0; b < 2; ++b) {
-    const double mcpl = m_.vehicle->common().truck[b].roll.mcpl;
+    const double mcpl = mcpl_[b];
     const int k = Model::truck_spring(b, TruckSpring::roll);
     const bool at_limit = mcpl > 0.0 && std::abs(ws_.force[static_cast<std::size_t>(k)]) >= mcpl;
     if (at_limit && !lifted_[b] && static_cast<int>(separations_.size()) < max_separations)
