@@ -18,7 +18,7 @@ inline elements::TruckMemory truck_memory(const SlipMemory& s) { return {s.disr4
 /// Springs 1-12 of both trucks from their kinematics (the one truck model), into
 /// ws.force[0..11] and ws.slip_next. In statics mode the sliders are unloaded.
 /// Defined here so that both programs' derivatives inline it.
-inline void truck_springs(const ModelCore& c, const std::array<SlipMemory, 2>& slip,
+[[gnu::always_inline]] inline void truck_springs(const ModelCore& c, const std::array<SlipMemory, 2>& slip,
                           const elements::TruckKinematics (&k)[2], Workspace& ws) {
   static_assert(static_cast<int>(TruckSpring::roll) == 5, "F(6b+1..6b+6) in truck_forces order");
   for (int b = 0; b < 2; ++b) {
