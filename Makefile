@@ -56,13 +56,18 @@ SAN_FLAGS = -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recov
   -fno-omit-frame-pointer
 # slow end-to-end tests already run in the normal suite
 SAN_SKIP = CompatModes.*:ReliabilityCli.AKilledSweep*:SweepCli.RockAndRoll*
+# intercept_tls_get_addr=0: up to LLVM 16 the runtime takes a dynamic TLS block whose address
+# is sizeof(Glibc_2_19_tls_header) past a page boundary for a pre-2.25 glibc block and reads a
+# bogus range from it, so that LeakSanitizer's tracer dies ("Tracer caught signal 11") in a
+# process that dlopens libraries with TLS (the PLplot plugin) when malloc happens to land there
+# (google/sanitizers#1322). Leaks held only from dynamic TLS go unscanned; frate keeps none.
 check-sanitize:
 	@test -f $(ASAN_BUILD)/CMakeCache.txt || cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug \
 	  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="-O1 $(SAN_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SAN_FLAGS)" -DFRATE_BUILD_BENCH=OFF -DFRATE_WITH_MPI=OFF \
 	  $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE)) || { rm -f $(ASAN_BUILD)/CMakeCache.txt; exit 1; }
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target frate frate_tests
-	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp \
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:intercept_tls_get_addr=0 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  $(ASAN_BUILD)/frate_tests --gtest_brief=1 --gtest_filter='-$(SAN_SKIP)'
 
