@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -257,6 +258,9 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `frate --version` answers before the command table is built: its cost is the start alone
+  if (argc == 2 && std::string_view(argv[1]) == "--version")
+    return std::fputs("frate " FRATE_VERSION "\n", stdout) >= 0 && std::fflush(stdout) == 0 ? ok : other;
   // a file over the size limit (ulimit -f) is a write error to report, not a kill
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"frate: freight car response analysis (FRATX1 boxcar, FRATF1 trailer on flatcar)"};
