@@ -194,17 +194,19 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
 
   const auto channels = frate::selected_channels(input);
   const frate::TimeHistory th = streamer ? streamer->statistics() : frate::tabulate(*model, results, channels);
-  std::string body = frate::run_listing(*model, results);
+  // the listing after its head, in parts that are written one after another, never joined
+  std::vector<std::string> body;
+  body.push_back(frate::run_listing(*model, results));
   if (streamer)
-    body += fmt::format("\nTIME HISTORY STREAMED TO timehistory.csv: {} ROWS; THE PRINTER PLOTS ARE LEFT OUT\n",
-                        streamer->rows());
+    body.push_back(fmt::format("\nTIME HISTORY STREAMED TO timehistory.csv: {} ROWS; THE PRINTER PLOTS ARE LEFT OUT\n",
+                               streamer->rows()));
   else if (!results.failure)
-    body += frate::printer_plots(input, th);
+    body.push_back(frate::printer_plots(input, th));
   int criteria_failures = 0;
   if (evaluator && !results.failure) {
     frate::criteria::CriteriaReport rep = evaluator->finish();
     rep.interrupted = results.interrupted;
-    body += criteria_outputs(rep, out_dir, criteria_failures);
+    body.push_back(criteria_outputs(rep, out_dir, criteria_failures));
   }
   const char* status = results.failure ? "failed" : results.interrupted ? "interrupted" : "complete";
 
@@ -217,7 +219,12 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
       frate::write_csv(th, csv.stream());
       csv.commit();
     }
-    frate::write_file_atomically(out / "listing.txt", head + body);
+    {
+      frate::AtomicFile listing(out / "listing.txt");
+      listing.stream() << head;
+      for (const std::string& part : body) listing.stream() << part;
+      listing.commit();
+    }
     std::vector<std::string> pics;
     if (frate::have_pictures() && !th.t.empty() && !streamer)
       pics = frate::write_group_pictures(input, th, (out / "plots").string());
@@ -236,7 +243,7 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
       std::cout << '\n';
     }
   } else if (!quiet) {
-    std::cout << body;
+    for (const std::string& part : body) std::cout << part;
   }
   frate::cli::flush_stdout();
 
