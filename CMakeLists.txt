@@ -194,13 +194,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND EXISTS ${CMAKE_SOURCE_DIR}/fuzz/fuz
   target_link_options(fuzz_namelist PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_namelist PRIVATE fmt::fmt)
 
-  # the study reader and deck -> model -> short run (issue 15): the whole
+  # the study and track readers and deck -> model -> short run (issue 15): the whole
   # library compiled once, instrumented, into an object library both link
   add_library(frate_fuzz_objs OBJECT ${FRATE_LIB_SOURCES})
   frate_library_settings(frate_fuzz_objs)
   target_compile_options(frate_fuzz_objs PUBLIC -fsanitize=fuzzer-no-link,address,undefined
     -fno-sanitize-recover=undefined)
-  foreach(t fuzz_study fuzz_run)
+  foreach(t fuzz_study fuzz_track fuzz_run)
     add_executable(${t} fuzz/${t}.cpp)
     target_include_directories(${t} PRIVATE include src)
     target_compile_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
@@ -232,6 +232,11 @@ if(FRATE_WITH_MPI)
         ${CMAKE_SOURCE_DIR}/examples/fradx1.nml ${CMAKE_SOURCE_DIR}/tests/sweep/mpi_study.toml
         ${CMAKE_BINARY_DIR}/sweep_mpi $<TARGET_FILE:frate>)
     set_tests_properties(sweep_mpi_2_ranks PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # interrupted under 2 ranks, resumed under 2 ranks: the same study.csv as one process
+    add_test(NAME sweep_mpi_interrupt_resume
+      COMMAND sh ${CMAKE_SOURCE_DIR}/tests/sweep/mpi_resume.sh $<TARGET_FILE:frate_mpi> ${MPIEXEC_EXECUTABLE}
+        ${CMAKE_SOURCE_DIR}/examples/fradx1.nml ${CMAKE_BINARY_DIR}/sweep_mpi_resume $<TARGET_FILE:frate>)
+    set_tests_properties(sweep_mpi_interrupt_resume PROPERTIES TIMEOUT 300)
   endif()
 endif()
 # ---- end of the MPI block ----------------------------------------------------

@@ -72,24 +72,27 @@ check-sanitize:
 	  $(ASAN_BUILD)/frate_tests --gtest_brief=1 --gtest_filter='-$(SAN_SKIP)'
 
 FUZZ_BUILD ?= build-fuzz
-FUZZ_TARGETS = fuzz_namelist fuzz_study fuzz_run
+FUZZ_TARGETS = fuzz_namelist fuzz_study fuzz_track fuzz_run
 $(FUZZ_BUILD)/CMakeCache.txt:
-	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++ -DFRATE_BUILD_TESTS=OFF -DFRATE_BUILD_BENCH=OFF \
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 \
+	  -DCMAKE_CXX_COMPILER=clang++ -DFRATE_BUILD_TESTS=OFF -DFRATE_BUILD_BENCH=OFF \
 	  -DFRATE_WITH_MPI=OFF $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE)) \
 	  || { rm -f $(FUZZ_BUILD)/CMakeCache.txt; exit 1; }
 
 fuzz-build: $(FUZZ_BUILD)/CMakeCache.txt
 	cmake --build $(FUZZ_BUILD) --target $(FUZZ_TARGETS) -j $(JOBS)
-	mkdir -p $(FUZZ_BUILD)/corpus_namelist $(FUZZ_BUILD)/corpus_study $(FUZZ_BUILD)/corpus_run
+	mkdir -p $(FUZZ_BUILD)/corpus_namelist $(FUZZ_BUILD)/corpus_study $(FUZZ_BUILD)/corpus_track $(FUZZ_BUILD)/corpus_run
 	cp examples/*.nml tests/decks/*.nml $(FUZZ_BUILD)/corpus_namelist/
 	cp examples/*.nml $(FUZZ_BUILD)/corpus_run/
 	cp examples/*.toml tests/sweep/*.toml fuzz/corpus_study/*.toml $(FUZZ_BUILD)/corpus_study/
+	cp fuzz/corpus_track/*.csv $(FUZZ_BUILD)/corpus_track/
 
 # CI: a few seconds of each target
 FUZZ_SMOKE_S ?= 5
 fuzz-smoke: fuzz-build
 	./$(FUZZ_BUILD)/fuzz_namelist -max_total_time=$(FUZZ_SMOKE_S) -rss_limit_mb=2048 $(FUZZ_BUILD)/corpus_namelist
 	./$(FUZZ_BUILD)/fuzz_study -max_total_time=$(FUZZ_SMOKE_S) -rss_limit_mb=2048 $(FUZZ_BUILD)/corpus_study
+	./$(FUZZ_BUILD)/fuzz_track -max_total_time=$(FUZZ_SMOKE_S) -rss_limit_mb=2048 $(FUZZ_BUILD)/corpus_track
 	./$(FUZZ_BUILD)/fuzz_run -max_total_time=$(FUZZ_SMOKE_S) -rss_limit_mb=2048 $(FUZZ_BUILD)/corpus_run
 
 demo: deps build
@@ -106,7 +109,7 @@ bench: build-all
 # a long campaign: FUZZ_S seconds per target (docs/reliability.md)
 FUZZ_S ?= 3600
 fuzz: fuzz-build
-	for t in namelist study run; do \
+	for t in namelist study track run; do \
 	  ./$(FUZZ_BUILD)/fuzz_$$t -max_total_time=$(FUZZ_S) -rss_limit_mb=2048 -print_final_stats=1 \
 	    $(FUZZ_BUILD)/corpus_$$t || exit 1; \
 	done
