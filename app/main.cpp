@@ -1,6 +1,8 @@
 // The frate command. Only this layer turns frate::Error into messages and exit
 // codes: 0 success, 2 input error, 3 numerical failure, 1 anything else.
 
+#include <algorithm>
+#include <array>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -262,6 +264,37 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
   return ok;
 }
 
+/// What `frate run` was given.
+struct RunArgs {
+  Common common;
+  std::string out_dir;
+  bool quiet = false;
+  TrackOptions track;
+  CriteriaOptions criteria;
+  bool force = false;
+};
+
+CLI::App* add_run_command(CLI::App& app, RunArgs& a) {
+  CLI::App* run = app.add_subcommand("run", "run a deck: listing, DEBUG blocks, time histories");
+  add_common(run, a.common);
+  run->add_option("--out", a.out_dir,
+                  "write listing.txt, timehistory.csv, summary.json and plots/ into this folder");
+  run->add_flag("--quiet", a.quiet, "print nothing on standard output");
+  run->add_option("--track", a.track.file, "run on this track geometry file (EXCIT TRACK, docs/track.md)")
+      ->check(CLI::ExistingFile);
+  run->add_option("--speed-mph", a.track.speed_mph, "train speed on the track, mph (EXCIT TSPEED)");
+  run->add_flag("--stream", a.track.stream,
+                "write timehistory.csv as the run goes and keep no history in memory (long routes); "
+                "the listing then leaves out the printer plots, and no plots/ are drawn")
+      ->needs(run->get_option("--out"));
+  run->add_flag("--every-step", a.track.every_step,
+                "store and write every integration step (timehistory.csv at the integration rate), not IPRINT's");
+  add_criteria_options(run, a.criteria);
+  run->add_flag("--force", a.force,
+                "replace another run's outputs in the --out folder (default: refuse); an input is never replaced");
+  return run;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -279,38 +312,30 @@ int main(int argc, char** argv) {
       "(run --criteria --strict), 130 / 143 interrupted by SIGINT / SIGTERM "
       "(outputs so far kept, summary.json says \"interrupted\"), 1 anything else (a write error names the file).");
 
+  // Only the subcommand named first has its options built, so that a run does not pay for
+  // the other tables; with none named (`frate --help`, a typo) all of them are.
+  constexpr std::array<std::string_view, 9> k_subcommands{"check", "run",      "sweep",     "track", "modes",
+                                                          "fresp", "converge", "reference", "regime"};
+  const std::string_view first = argc > 1 ? std::string_view(argv[1]) : std::string_view();
+  const bool named = std::find(k_subcommands.begin(), k_subcommands.end(), first) != k_subcommands.end();
+  auto wanted = [&](std::initializer_list<std::string_view> names) {
+    return !named || std::find(names.begin(), names.end(), first) != names.end();
+  };
+
   Common check_opts;
-  auto* check = app.add_subcommand("check", "validate a deck and print its input listing");
-  add_common(check, check_opts);
+  CLI::App* check = nullptr;
+  if (wanted({"check"})) {
+    check = app.add_subcommand("check", "validate a deck and print its input listing");
+    add_common(check, check_opts);
+  }
 
-  Common run_opts;
-  std::string out_dir;
-  bool quiet = false;
-  auto* run = app.add_subcommand("run", "run a deck: listing, DEBUG blocks, time histories");
-  add_common(run, run_opts);
-  run->add_option("--out", out_dir,
-                  "write listing.txt, timehistory.csv, summary.json and plots/ into this folder");
-  run->add_flag("--quiet", quiet, "print nothing on standard output");
-  TrackOptions track_opts;
-  run->add_option("--track", track_opts.file, "run on this track geometry file (EXCIT TRACK, docs/track.md)")
-      ->check(CLI::ExistingFile);
-  run->add_option("--speed-mph", track_opts.speed_mph, "train speed on the track, mph (EXCIT TSPEED)");
-  run->add_flag("--stream", track_opts.stream,
-                "write timehistory.csv as the run goes and keep no history in memory (long routes); "
-                "the listing then leaves out the printer plots, and no plots/ are drawn")
-      ->needs(run->get_option("--out"));
-  run->add_flag("--every-step", track_opts.every_step,
-                "store and write every integration step (timehistory.csv at the integration rate), not IPRINT's");
-  CriteriaOptions criteria_opts;
-  add_criteria_options(run, criteria_opts);
-  bool force = false;
-  run->add_flag("--force", force,
-                "replace another run's outputs in the --out folder (default: refuse); an input is never replaced");
+  RunArgs run_args;
+  CLI::App* run = wanted({"run"}) ? add_run_command(app, run_args) : nullptr;
 
-  int sweep_exit = ok;
-  add_sweep_command(app, sweep_exit);
-  add_linear_commands(app, sweep_exit);
-  add_regime_command(app, sweep_exit);  // one subcommand runs: they share the exit code
+  int sweep_exit = ok;  // one subcommand runs: they share the exit code
+  if (wanted({"sweep", "track"})) add_sweep_command(app, sweep_exit);
+  if (wanted({"modes", "fresp", "converge", "reference"})) add_linear_commands(app, sweep_exit);
+  if (wanted({"regime"})) add_regime_command(app, sweep_exit);
 
   try {
     app.parse(argc, argv);
@@ -320,8 +345,10 @@ int main(int argc, char** argv) {
   }
 
   return frate::cli::guarded(true, [&] {
-    if (*check) return cmd_check(check_opts);
-    if (*run) return cmd_run(run_opts, out_dir, quiet, force, track_opts, criteria_opts);
+    if (check && *check) return cmd_check(check_opts);
+    if (run && *run)
+      return cmd_run(run_args.common, run_args.out_dir, run_args.quiet, run_args.force, run_args.track,
+                     run_args.criteria);
     return sweep_exit;
   });
 }

@@ -40,6 +40,17 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_NE(h.output.find("sweep"), std::string::npos);
 }
 
+// main() builds only the subcommand named first: each must still be there, whole
+TEST(Cli, EverySubcommandAnswersItsHelpWhenNamedFirst) {
+  for (const char* sub : {"check", "run", "sweep", "track", "modes", "fresp", "converge", "reference", "regime"}) {
+    const Outcome o = frate(std::string(sub) + " --help");
+    EXPECT_EQ(o.status, 0) << sub << ": " << o.output;
+    EXPECT_NE(o.output.find(std::string("frate ") + sub), std::string::npos) << sub << ": " << o.output;
+  }
+  EXPECT_NE(frate("run --help").output.find("--criteria"), std::string::npos);
+  EXPECT_NE(frate("track random --help").output.find("--class"), std::string::npos);
+}
+
 TEST(Cli, CheckBothExampleDecks) {
   const Outcome a = frate("check " + x1);
   EXPECT_EQ(a.status, 0) << a.output;
