@@ -50,10 +50,14 @@ std::string axis(int width, int margin) {
 
 }  // namespace
 
-std::string render_printer_plot(const PrinterPlot& p) {
+std::size_t printer_plot_size(const PrinterPlot& p) {
+  const std::size_t line = static_cast<std::size_t>(std::max(20, p.width)) + 24;  // margin, scale, newline
+  return 256 + 80 * p.legends.size() + line * (p.t.size() + 4);
+}
+
+void append_printer_plot(std::string& out, const PrinterPlot& p) {
   const int width = std::max(20, p.width - p.width % 4);
   constexpr int margin = 10;  // "  9.5000  " time column
-  std::string out;
   out += "MULTIPLE PLOT TIME HISTORY\n\n";
   out += p.run_line + "\n\n";
   out += fmt::format("PLOT {}  {}\n", p.group, p.group_title);
@@ -83,12 +87,15 @@ std::string render_printer_plot(const PrinterPlot& p) {
   const int zero_col = (lo < 0.0 && hi > 0.0)
                            ? static_cast<int>(std::lround(-lo / (hi - lo) * width))
                            : -1;
+  // one row buffer and one cell count for the whole plot
+  std::string row(static_cast<std::size_t>(width + 1), ' ');
+  std::vector<int> used(static_cast<std::size_t>(width + 1), 0);
   for (std::size_t r = 0; r < p.t.size(); ++r) {
-    std::string row(static_cast<std::size_t>(width + 1), ' ');
+    std::fill(row.begin(), row.end(), ' ');
+    std::fill(used.begin(), used.end(), 0);
     row.front() = 'I';
     row.back() = 'I';
     if (zero_col > 0 && zero_col < width) row[static_cast<std::size_t>(zero_col)] = '.';
-    std::vector<int> used(static_cast<std::size_t>(width + 1), 0);
     for (std::size_t k = 0; k < p.curves.size(); ++k) {
       if (r >= p.curves[k].size() || !std::isfinite(p.curves[k][r])) continue;
       const int col = std::clamp(
@@ -96,12 +103,23 @@ std::string render_printer_plot(const PrinterPlot& p) {
       const auto c = static_cast<std::size_t>(col);
       row[c] = used[c]++ ? '*' : static_cast<char>('1' + k);
     }
-    std::string tcol = fmt::format("{:>8} ", fortran_f(p.t[r], 3));
+    // the time right-aligned in 8 columns and a blank, padded (or cut) to the margin
+    const std::string tf = fortran_f(p.t[r], 3);
+    std::string tcol = tf.size() < 8 ? std::string(8 - tf.size(), ' ') + tf : tf;
+    tcol += ' ';
     tcol.resize(static_cast<std::size_t>(margin), ' ');
-    out += tcol + row + '\n';
+    out += tcol;
+    out += row;
+    out += '\n';
   }
   out += axis(width, margin) + "\n";
   out += scale_labels(lo, hi, width, margin) + "\n\n";
+}
+
+std::string render_printer_plot(const PrinterPlot& p) {
+  std::string out;
+  out.reserve(printer_plot_size(p));
+  append_printer_plot(out, p);
   return out;
 }
 
@@ -121,19 +139,26 @@ std::string run_line(const Input& in) {
 }  // namespace
 
 std::string printer_plots(const Input& input, const TimeHistory& th) {
+  // one plot per group of consecutive channels, all rendered into one string reserved up front
+  PrinterPlot p;
+  p.run_line = run_line(input);
+  p.t = th.t;
+  p.legends.resize(4);
+  std::size_t groups = 0;
+  for (std::size_t i = 0; i < th.series.size(); ++i)
+    groups += i == 0 || th.series[i].channel->group != th.series[i - 1].channel->group;
   std::string out;
-  std::size_t i = 0;
-  while (i < th.series.size()) {
-    PrinterPlot p;
-    p.run_line = run_line(input);
+  out.reserve(groups * printer_plot_size(p));
+  for (std::size_t i = 0; i < th.series.size();) {
     p.group = th.series[i].channel->group;
     p.group_title = std::string(group_title(input.program, p.group));
-    p.t = th.t;
+    p.legends.clear();
+    p.curves.clear();
     for (; i < th.series.size() && th.series[i].channel->group == p.group; ++i) {
       p.legends.emplace_back(th.series[i].channel->title);
       p.curves.push_back(th.series[i].values);
     }
-    out += render_printer_plot(p);
+    append_printer_plot(out, p);
   }
   return out;
 }

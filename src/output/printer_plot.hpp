@@ -19,6 +19,10 @@ struct PrinterPlot {
 
 /// Renders one plot: the headings, the legend, the scale, then a row per time.
 std::string render_printer_plot(const PrinterPlot& plot);
+/// The same, appended to `out`.
+void append_printer_plot(std::string& out, const PrinterPlot& plot);
+/// An upper bound of the characters one plot renders to (for a reserve).
+std::size_t printer_plot_size(const PrinterPlot& plot);
 
 /// FORTRAN F format without a leading zero, as the CDC printed it: ".500", "9.500", "-.250", "0.".
 std::string fortran_f(double v, int decimals);
