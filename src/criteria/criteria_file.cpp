@@ -9,11 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "core/ascii.hpp"
 #include "frate/criteria.hpp"
 
 #if defined(FRATE_HAVE_TOML)
-#include <toml++/toml.h>
+#include "core/toml_reader.hpp"
 #endif
 
 namespace fs = std::filesystem;
@@ -39,27 +38,7 @@ std::string lower(std::string s) {
   return s;
 }
 
-struct Reader {
-  std::string file;
-
-  InputError error(const toml::source_region& at, const std::string& group, const std::string& var,
-                   const std::string& problem) const {
-    return InputError({file, static_cast<int>(at.begin.line), static_cast<int>(at.begin.column), group, var},
-                      problem);
-  }
-  double number(const toml::node& n, const std::string& group, const std::string& var) const {
-    if (auto v = n.value<double>()) return *v;
-    throw error(n.source(), group, var, "expected a number");
-  }
-  std::string string(const toml::node& n, const std::string& group, const std::string& var) const {
-    if (auto v = n.value<std::string>()) return *v;
-    throw error(n.source(), group, var, "expected a string");
-  }
-  bool boolean(const toml::node& n, const std::string& group, const std::string& var) const {
-    if (auto v = n.value_exact<bool>()) return *v;
-    throw error(n.source(), group, var, "expected true or false");
-  }
-};
+using Reader = TomlReader;
 
 FilterSpec parse_filter(const Reader& rd, const toml::node& n, const std::string& group) {
   FilterSpec f;
@@ -186,15 +165,7 @@ Criterion parse_criterion(const Reader& rd, const toml::table& t, std::size_t in
 
 CriteriaSet parse_criteria(std::string_view text, const std::string& file_name) {
   Reader rd{file_name};
-  toml::table root;
-  require_ascii(text, file_name);
-  try {
-    root = toml::parse(text, file_name);
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw InputError({file_name, static_cast<int>(b.line), static_cast<int>(b.column), "", ""},
-                     std::string(e.description()));
-  }
+  const toml::table root = parse_toml(text, file_name);
   CriteriaSet set;
   set.file = file_name;
   for (const auto& [key, n] : root) {

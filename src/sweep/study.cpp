@@ -12,14 +12,13 @@
 
 #include <filesystem>
 
-#include "core/ascii.hpp"
 #include "frate/atomic_file.hpp"
 #include "frate/criteria.hpp"
 #include "frate/errors.hpp"
 #include "frate/sweep.hpp"
 
 #if defined(FRATE_HAVE_TOML)
-#include <toml++/toml.h>
+#include "core/toml_reader.hpp"
 #endif
 
 namespace frate {
@@ -265,30 +264,7 @@ std::vector<Case> expand_cases(const Study& study) {
 
 namespace {
 
-struct Reader {
-  std::string file;
-
-  InputError error(const toml::source_region& at, const std::string& group, const std::string& var,
-                   const std::string& problem) const {
-    return InputError({file, static_cast<int>(at.begin.line), static_cast<int>(at.begin.column), group, var},
-                      problem);
-  }
-
-  double number(const toml::node& n, const std::string& group, const std::string& var) const {
-    if (auto v = n.value<double>()) {  // integers convert
-      if (!std::isfinite(*v))
-        throw error(n.source(), group, var, fmt::format("expected a finite number, got {}", *v));
-      return *v;
-    }
-    throw error(n.source(), group, var, n.is_boolean() ? "expected a number, got a boolean (true / false)"
-                                                       : "expected a number");
-  }
-
-  std::string string(const toml::node& n, const std::string& group, const std::string& var) const {
-    if (auto v = n.value<std::string>()) return *v;
-    throw error(n.source(), group, var, "expected a string");
-  }
-
+struct Reader : TomlReader {
   // a list entry or a whole value: a number, a range string, or a list of those
   void append_values(const toml::node& n, const std::string& var, std::vector<double>& out,
                      bool allow_list) const {
@@ -359,16 +335,8 @@ Statistic parse_statistic(const Reader& rd, const toml::node& n) {
 }  // namespace
 
 Study parse_study(std::string_view text, const std::string& file_name) {
-  Reader rd{file_name};
-  toml::table root;
-  require_ascii(text, file_name);
-  try {
-    root = toml::parse(text, file_name);
-  } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw InputError({file_name, static_cast<int>(b.line), static_cast<int>(b.column), "", ""},
-                     std::string(e.description()));
-  }
+  Reader rd{{file_name}};
+  const toml::table root = parse_toml(text, file_name);
 
   Study st;
   st.source = file_name;
