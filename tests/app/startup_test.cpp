@@ -4,37 +4,19 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "frate/pictures.hpp"
+#include "support/command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string output;  // stdout and stderr together
-};
-
-// `ENV frate ARGS REDIRECT` through the shell; the pipe reads its stdout
-Outcome frate_with(const std::string& env, const std::string& args, const std::string& redirect = "2>&1") {
-  const std::string cmd = env + " " + std::string(FRATE_BINARY) + " " + args + " " + redirect;
-  Outcome o;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return o;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) o.output.append(buf.data(), n);
-  const int raw = pclose(p);
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return o;
-}
+using frate::testing::frate_with;
+using frate::testing::Outcome;
 
 // the shared objects the dynamic loader initialised (LD_DEBUG=libs "calling init:")
 std::vector<std::string> loaded_libraries(const std::string& env, const std::string& args) {

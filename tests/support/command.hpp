@@ -17,9 +17,10 @@ struct Outcome {
   std::string output;  // stdout and stderr together
 };
 
-/// Runs `frate ARGS` (the binary this build made) through the shell.
-inline Outcome frate(const std::string& args) {
-  const std::string cmd = std::string(FRATE_BINARY) + " " + args + " 2>&1";
+/// Runs `ENV frate ARGS REDIRECT` (the binary this build made) through the shell; the
+/// pipe reads what REDIRECT leaves on its standard output.
+inline Outcome frate_with(const std::string& env, const std::string& args, const std::string& redirect = "2>&1") {
+  const std::string cmd = env + " " + std::string(FRATE_BINARY) + " " + args + " " + redirect;
   Outcome o;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return o;
@@ -30,6 +31,9 @@ inline Outcome frate(const std::string& args) {
   o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return o;
 }
+
+/// Runs `frate ARGS` through the shell: stdout and stderr together.
+inline Outcome frate(const std::string& args) { return frate_with("", args); }
 
 /// The whole file as text ("" when it cannot be read).
 inline std::string slurp(const std::filesystem::path& p) {
