@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli_options.hpp"
 #include "exit_codes.hpp"
 #include "frate/atomic_file.hpp"
 #include "frate/model.hpp"
@@ -64,7 +65,7 @@ int cmd_regime(const RegimeArgs& a) {
     spec.regime = frate::parse_regime(a.regime);
     spec.speeds_mph = frate::parse_range(a.speeds);
     spec.depth_in = a.depth_in;
-    spec.fidelity = a.compat == "1981" ? frate::Fidelity::compat1981 : frate::Fidelity::documented;
+    spec.fidelity = frate::cli::fidelity_option(a.compat);
     for (double v : spec.speeds_mph)
       if (!(v > 0.0)) throw frate::InputError({"", 0, 0, "", "--speeds"}, fmt::format("speed {} is not positive", v));
     const frate::Input base = frate::read_input(a.deck);

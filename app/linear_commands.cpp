@@ -1,5 +1,6 @@
 // frate modes / fresp / converge: the linear analysis and the accuracy study (issue 14).
 
+#include "cli_options.hpp"
 #include "exit_codes.hpp"
 #include "frate/atomic_file.hpp"
 #include "frate/run_options.hpp"
@@ -68,10 +69,8 @@ int guarded(auto&& body) { return frate::cli::guarded(true, body); }
 std::string events_csv(const std::vector<frate::LocatedEvent>& events);
 
 frate::Model load(const DeckArgs& a) {
-  std::optional<frate::Program> p;
-  if (!a.program.empty()) p = a.program == "FRATF1" ? frate::Program::FRATF1 : frate::Program::FRATX1;
-  const frate::Input input = frate::read_input(a.deck, p);
-  const frate::Fidelity fid = a.compat == "1981" ? frate::Fidelity::compat1981 : frate::Fidelity::documented;
+  const frate::Input input = frate::read_input(a.deck, frate::cli::program_option(a.program));
+  const frate::Fidelity fid = frate::cli::fidelity_option(a.compat);
   return frate::build_model(input, frate::compat_profile(fid, input.program));
 }
 

@@ -29,6 +29,7 @@
 #include "frate/atomic_file.hpp"
 #include "frate/run_options.hpp"
 #include "frate/track_geometry.hpp"
+#include "cli_options.hpp"
 #include "exit_codes.hpp"
 #include "outputs_guard.hpp"
 #include "linear_commands.hpp"
@@ -47,15 +48,6 @@ struct Common {
   std::string program;  // empty: inferred
   std::string compat;   // empty or "1981"
 };
-
-std::optional<frate::Program> parse_program(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  return s == "FRATF1" ? frate::Program::FRATF1 : frate::Program::FRATX1;
-}
-
-frate::Fidelity parse_fidelity(const std::string& s) {
-  return s == "1981" ? frate::Fidelity::compat1981 : frate::Fidelity::documented;
-}
 
 std::string mode_line(frate::Fidelity f) {
   return f == frate::Fidelity::compat1981
@@ -114,8 +106,8 @@ std::string listing_head(const frate::Input& input, frate::Fidelity fid) {
 }
 
 int cmd_check(const Common& c) {
-  const frate::Fidelity fid = parse_fidelity(c.compat);
-  const frate::Input input = frate::read_input(c.deck, parse_program(c.program));
+  const frate::Fidelity fid = frate::cli::fidelity_option(c.compat);
+  const frate::Input input = frate::read_input(c.deck, frate::cli::program_option(c.program));
   std::cout << listing_head(input, fid);
   frate::cli::flush_stdout();
   return ok;
@@ -130,8 +122,8 @@ void write_summary(const fs::path& dir, nlohmann::json j, const char* status) {
 
 int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force, const TrackOptions& track,
             const CriteriaOptions& crit) {
-  const frate::Fidelity fid = parse_fidelity(c.compat);
-  frate::Input input = frate::read_input(c.deck, parse_program(c.program));
+  const frate::Fidelity fid = frate::cli::fidelity_option(c.compat);
+  frate::Input input = frate::read_input(c.deck, frate::cli::program_option(c.program));
   apply_track_options(input, track);
   const frate::CompatProfile profile = frate::compat_profile(fid, input.program);
   const std::string head = listing_head(input, fid);

@@ -26,6 +26,7 @@
 #include "frate/pictures.hpp"
 #include "frate/sweep.hpp"
 #include "frate/track.hpp"
+#include "cli_options.hpp"
 #include "exit_codes.hpp"
 #include "outputs_guard.hpp"
 #include "track_command.hpp"
@@ -56,11 +57,6 @@ struct TrackArgs {
   std::string deck;
   std::optional<double> truck_spacing_in;
 };
-
-std::optional<frate::Program> parse_program(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  return s == "FRATF1" ? frate::Program::FRATF1 : frate::Program::FRATX1;
-}
 
 std::string upper(std::string s) {
   for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
@@ -107,7 +103,7 @@ int cmd_sweep(const SweepArgs& a) {
   const bool root = !mpi || mpi->rank() == 0;
 
   return guarded(root, [&]() -> int {
-    const frate::Input base = frate::read_input(a.deck, parse_program(a.program));
+    const frate::Input base = frate::read_input(a.deck, frate::cli::program_option(a.program));
     const frate::Study study = frate::read_study(a.study);
     const frate::CaseSource cases(study);  // made on demand, nothing up front
     const std::vector<frate::MetricInfo> infos = frate::describe_metrics(study, base.program);
