@@ -47,6 +47,11 @@ double modal(const Model& m, const FrameView& f, int loc, Q q) {
 
 double v(const Model& m, const FrameView& f, int dof, Q q) { return q(m, f, fratf1_dof(m, dof)); }
 
+// the flatcar at truck b (0 B, 1 A) as its springs see it: the vehicle's own point
+PointMotion centre_plate(const Model& m, const FrameView& f, int b) {
+  return f1(m).point_motion(m, b == 0 ? "carbody.centre_plate.B" : "carbody.centre_plate.A", f);
+}
+
 // flatcar vertical motion on a side (-1 left, +1 right) at station y, modal location loc
 double flatcar_z(const Model& m, const FrameView& f, int side, double y, int loc, Q q) {
   return v(m, f, Z3, q) + y * v(m, f, TH, q) + side * car(m).half_r9 * v(m, f, P3, q) +
@@ -128,9 +133,9 @@ double g4c3(const Model& m, const FrameView& f) { return spring_force(m, f, 9); 
 double g4c4(const Model& m, const FrameView& f) { return spring_force(m, f, 12) / 25.0; }
 // group 5: truck and carbody roll (the carbody's section roll at the centre plates, locations 4 and 9)
 double g5c1(const Model& m, const FrameView& f) { return deg(m, f, P1); }
-double g5c2(const Model& m, const FrameView& f) { return (v(m, f, P3, disp) + modal(m, f, 4, disp)) * deg_per_rad(m); }
+double g5c2(const Model& m, const FrameView& f) { return centre_plate(m, f, 0).phi * deg_per_rad(m); }
 double g5c3(const Model& m, const FrameView& f) { return deg(m, f, P2); }
-double g5c4(const Model& m, const FrameView& f) { return (v(m, f, P3, disp) + modal(m, f, 9, disp)) * deg_per_rad(m); }
+double g5c4(const Model& m, const FrameView& f) { return centre_plate(m, f, 1).phi * deg_per_rad(m); }
 // group 6: trailer roll
 double g6c1(const Model& m, const FrameView& f) { return deg(m, f, P4); }
 double g6c2(const Model& m, const FrameView& f) { return deg(m, f, P5); }
@@ -159,11 +164,11 @@ double g10c4(const Model& m, const FrameView& f) { return trailer_bottom_x(m, f,
 double g18c1(const Model& m, const FrameView& f) { return v(m, f, Z1, acc) / gravity(m); }
 double g18c2(const Model& m, const FrameView& f) { return v(m, f, X1, acc) / gravity(m); }
 double g18c3(const Model& m, const FrameView& f) { return (v(m, f, Z1, acc) + car(m).half_r1 * v(m, f, P1, acc)) / gravity(m); }
-double g18c4(const Model& m, const FrameView& f) { return (v(m, f, Z3, acc) + half_l(m) * v(m, f, TH, acc) + modal(m, f, 2, acc)) / gravity(m); }
+double g18c4(const Model& m, const FrameView& f) { return centre_plate(m, f, 0).zdd / gravity(m); }
 double g19c1(const Model& m, const FrameView& f) { return v(m, f, Z2, acc) / gravity(m); }
 double g19c2(const Model& m, const FrameView& f) { return v(m, f, X2, acc) / gravity(m); }
 double g19c3(const Model& m, const FrameView& f) { return (v(m, f, Z2, acc) + car(m).half_r3 * v(m, f, P2, acc)) / gravity(m); }
-double g19c4(const Model& m, const FrameView& f) { return (v(m, f, Z3, acc) - half_l(m) * v(m, f, TH, acc) + modal(m, f, 7, acc)) / gravity(m); }
+double g19c4(const Model& m, const FrameView& f) { return centre_plate(m, f, 1).zdd / gravity(m); }
 
 constexpr Program F = Program::FRATF1;
 
