@@ -76,7 +76,8 @@ function(frate_library_settings target)
   target_compile_definitions(${target} PRIVATE
     FRATE_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}" FRATE_PLUGIN_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
     FRATE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/frate"
-    FRATE_CRITERIA_DIR="${CMAKE_SOURCE_DIR}/criteria")
+    FRATE_CRITERIA_DIR="${CMAKE_SOURCE_DIR}/criteria" FRATE_CRITERIA_DATADIR="${CMAKE_INSTALL_DATADIR}"
+    FRATE_CRITERIA_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/frate/criteria")
   if(TOMLPP_INCLUDE_DIR)
     target_include_directories(${target} SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR})
     target_compile_definitions(${target} PRIVATE FRATE_HAVE_TOML=1 TOML_HEADER_ONLY=1)
@@ -127,6 +128,8 @@ install(TARGETS frate_lib EXPORT frateTargets
 install(TARGETS frate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/frate DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${CMAKE_BINARY_DIR}/include/frate/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/frate)
+# the shipped criteria sets (issue 13): --criteria NAME finds them at bin/../DATADIR/frate/criteria
+install(DIRECTORY criteria/ DESTINATION ${CMAKE_INSTALL_DATADIR}/frate/criteria FILES_MATCHING PATTERN "*.toml")
 install(EXPORT frateTargets NAMESPACE frate:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frate)
 configure_package_config_file(cmake/frateConfig.cmake.in ${CMAKE_BINARY_DIR}/frateConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frate)

@@ -32,6 +32,29 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "^frate [0-9.]+: peak carbody roll 1\\.42[8
   message(FATAL_ERROR "embed_frate printed an unexpected line (rc ${rc})")
 endif()
 
+# the installed command finds the installed criteria sets (bin/../share/frate/criteria), not
+# the source tree's: criteria.json names the file it read
+foreach(set fra-part238-appendix-c fra-213-333 aar-chapter-xi)
+  if(NOT EXISTS ${WORK}/prefix/share/frate/criteria/${set}.toml)
+    message(FATAL_ERROR "the install lacks share/frate/criteria/${set}.toml")
+  endif()
+endforeach()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=FRATE_CRITERIA_DIR
+  ${WORK}/prefix/bin/frate run ${SOURCE}/examples/fradx1.nml --out ${WORK}/run_criteria --quiet
+  --criteria aar-chapter-xi
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/run_criteria/criteria.json)
+  message(FATAL_ERROR "the installed frate could not run --criteria aar-chapter-xi (rc ${rc}): ${out}${err}")
+endif()
+file(READ ${WORK}/run_criteria/criteria.json cj)
+string(JSON set_file GET "${cj}" set file)
+file(REAL_PATH ${WORK}/prefix/share/frate/criteria/aar-chapter-xi.toml want)
+file(REAL_PATH ${set_file} got)
+if(NOT got STREQUAL want)
+  message(FATAL_ERROR "the installed frate read ${set_file}, not the installed ${want}")
+endif()
+message(STATUS "installed frate: --criteria aar-chapter-xi read ${set_file}")
+
 # the installed command finds the installed picture plugin (bin/../LIBDIR/frate)
 if(EXISTS ${BUILD}/frate_plplot.so)
   execute_process(COMMAND ${WORK}/prefix/bin/frate run ${SOURCE}/examples/fradx1.nml --out ${WORK}/run --quiet

@@ -100,6 +100,15 @@ struct Worst {
 /// for the RMS. The first of equal worst windows is reported. An empty signal gives NaN.
 Worst worst_in_windows(std::span<const double> x, Stat stat, std::size_t window);
 
+/// Windows of varying length, for a distance window on a speed ramp: the window that
+/// starts at sample i spans lengths[i] samples (at least 1). Only the windows that end
+/// inside the signal are judged; when none does, the whole signal is one window. The
+/// windows' ends i + lengths[i] must not move back as i grows (true of a distance at any
+/// positive speed: the end of the window that starts at t moves at V(t)/V(t + τ) > 0).
+/// O(n): the deques of the fixed window, the RMS sums refreshed once per window length.
+/// Throws ModelError when lengths is not the signal's size or an end moves back.
+Worst worst_in_windows(std::span<const double> x, Stat stat, std::span<const std::size_t> lengths);
+
 /// A window as a time, or as a distance travelled at the run's speed.
 struct WindowSpec {
   double time_s = 0.0;       // used when distance_ft is 0
@@ -108,6 +117,15 @@ struct WindowSpec {
   /// Throws ModelError when a distance window meets a speed that is not positive.
   std::size_t samples(double dt_s, double speed_ft_per_s) const;
   double seconds(double speed_ft_per_s) const;
+
+  /// The window that starts at t on the speed ramp V(t) = v0 + a·t (EXCIT TSPEED, TACCEL):
+  /// the time τ to travel distance_ft from t, V(t)·τ + a·τ²/2 = D, so
+  ///   τ = 2D / (V + √(V² + 2aD))   (V = V(t); D / V when a = 0),
+  /// +inf when the car stops before it has gone D (V² + 2aD < 0). A time window is time_s
+  /// whatever the speed. Throws ModelError when a distance window meets V(t) ≤ 0.
+  double seconds_at(double t_s, double v0_ft_per_s, double accel_ft_per_s2) const;
+  /// Its samples at step dt: round(τ/dt) + 1; SIZE_MAX for an endless window.
+  std::size_t samples_at(double t_s, double dt_s, double v0_ft_per_s, double accel_ft_per_s2) const;
 };
 
 std::string describe(const WindowSpec& w);  // "5 ft", "1 s", "instant"
@@ -182,8 +200,11 @@ CriteriaSet parse_criteria(std::string_view text, const std::string& file_name);
 /// Reads a file. Throws IoError when it cannot be read.
 CriteriaSet read_criteria(const std::string& path);
 
-/// The folder of the shipped sets: $FRATE_CRITERIA_DIR, else the compiled-in
-/// source folder's criteria/.
+/// The folder of the shipped sets: $FRATE_CRITERIA_DIR when set; else the first folder
+/// that exists of DATADIR/frate/criteria beside the program (or library) holding this code
+/// and its parents up to 4 levels (bin/../share/frate/criteria for an installed frate:
+/// `cmake --install` puts the sets there), the source tree's criteria/ it was built from,
+/// and the configured install folder; "criteria" when none exists.
 std::string criteria_dir();
 
 /// The names of the shipped sets (criteria_dir()/*.toml, sorted).
@@ -208,7 +229,7 @@ struct CriterionResult {
   double worst = 0.0;         // in unit
   double t_s = 0.0;           // start of the worst window, s
   std::size_t window_start = 0, window_samples = 1;  // the worst window, in samples
-  double distance_ft = 0.0;   // t_s at the run's speed (0 when the speed is unknown)
+  double distance_ft = 0.0;   // travelled by t_s: V0·t + a·t²/2 (0 when the speed is unknown)
   double margin = 0.0;        // signed, in unit: positive passes
   double margin_fraction = 0.0;  // margin / |limit|
   bool pass = true;
@@ -218,7 +239,8 @@ struct CriterionResult {
 struct CriteriaReport {
   std::string set_name, set_title, set_source, set_file;
   double dt_s = 0.0;
-  double speed_ft_per_s = 0.0;  // 0: unknown
+  double speed_ft_per_s = 0.0;  // 0: unknown; at t = 0 on a TACCEL ramp
+  double accel_ft_per_s2 = 0.0; // the speed ramp (EXCIT TACCEL on a TRACK file), 0: constant speed
   std::size_t samples = 0;
   double judged_from_s = 0.0;   // statistics from this time on
   std::vector<double> t;        // s, one per pushed step
@@ -234,6 +256,9 @@ struct CriteriaReport {
 class CriteriaEvaluator {
  public:
   /// `speed_ft_per_s` <= 0 when unknown (a distance window then throws InputError).
+  /// On a TRACK geometry file with EXCIT TACCEL the speed is a ramp, V(t) = speed + a·t
+  /// (implied_accel_ft_per_s2(model)), and a distance window is the distance travelled
+  /// from each window's start at the speed of that moment (WindowSpec::seconds_at).
   /// Throws InputError (located at the criterion) for a filter the step cannot carry
   /// (a cutoff at or above 1/(2·DELTAT)) or a distance window without a speed.
   CriteriaEvaluator(const CriteriaSet& set, const Model& model, double dt_s, double speed_ft_per_s);
@@ -258,7 +283,7 @@ class CriteriaEvaluator {
   CriteriaSet set_;
   const Model& model_;
   StaticLoads statics_;
-  double dt_ = 0.0, speed_ = 0.0, judge_from_ = 0.0;
+  double dt_ = 0.0, speed_ = 0.0, accel_ = 0.0, judge_from_ = 0.0;
   std::vector<Quantity> used_;              // distinct instances
   std::vector<std::vector<double>> signals_;  // one per used_
   std::vector<double> t_;
@@ -277,10 +302,14 @@ nlohmann::json criteria_json(const CriteriaReport& r);
 /// nothing when frate has no PLplot. Throws IoError.
 std::vector<std::string> write_criteria_pictures(const CriteriaReport& r, const std::string& dir);
 
-/// The speed a deck implies, ft/s: TSPEED on a TRACK geometry file (at t = 0: TACCEL is
-/// not followed); V = 2·39 ft·FQ for RECSIN (39-ft rail, FQDOT = 0); TSPEED when given;
-/// else 0 (unknown).
+/// The speed a deck implies, ft/s: TSPEED on a TRACK geometry file (its value at t = 0;
+/// implied_accel_ft_per_s2 gives the ramp); V = 2·39 ft·FQ for RECSIN (39-ft rail,
+/// FQDOT = 0); TSPEED when given; else 0 (unknown).
 double implied_speed_ft_per_s(const Model& m);
+
+/// The speed ramp a deck implies, ft/s²: TACCEL (mph/s × 22/15) on a TRACK geometry file
+/// with TSPEED > 0 (V = TSPEED + TACCEL·t, docs/track.md); else 0.
+double implied_accel_ft_per_s2(const Model& m);
 
 }  // namespace criteria
 }  // namespace frate

@@ -1,5 +1,7 @@
 // The criteria file (TOML, docs/criteria.md) and the shipped sets.
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -17,6 +19,16 @@
 #endif
 
 namespace fs = std::filesystem;
+
+#ifndef FRATE_CRITERIA_DIR
+#define FRATE_CRITERIA_DIR ""
+#endif
+#ifndef FRATE_CRITERIA_DATADIR
+#define FRATE_CRITERIA_DATADIR "share"
+#endif
+#ifndef FRATE_CRITERIA_INSTALL_DIR
+#define FRATE_CRITERIA_INSTALL_DIR ""
+#endif
 
 namespace frate::criteria {
 
@@ -242,13 +254,40 @@ CriteriaSet read_criteria(const std::string& path) {
   return parse_criteria(ss.str(), path);
 }
 
+namespace {
+
+// where the shipped sets may be, first found wins: DATADIR/frate/criteria beside the file
+// that holds this code and its parents up to 4 levels (bin/../share/frate/criteria for an
+// installed command, the installed Python module's prefix), the source folder this library
+// was built from, the install folder it was configured with
+std::vector<fs::path> criteria_candidates() {
+  std::vector<fs::path> out;
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&criteria_dir), &info) && info.dli_fname && *info.dli_fname) {
+    std::error_code ec;
+    fs::path self = fs::canonical(fs::path(info.dli_fname), ec);
+    if (ec) self = fs::path(info.dli_fname);
+    fs::path dir = self.parent_path();
+    for (int up = 0; up <= 4 && !dir.empty(); ++up, dir = dir.parent_path()) {
+      out.push_back(dir / FRATE_CRITERIA_DATADIR / "frate" / "criteria");
+      if (std::string_view(FRATE_CRITERIA_DATADIR) != "share") out.push_back(dir / "share" / "frate" / "criteria");
+      if (dir == dir.root_path()) break;
+    }
+  }
+  for (const char* d : {FRATE_CRITERIA_DIR, FRATE_CRITERIA_INSTALL_DIR})
+    if (*d) out.emplace_back(d);
+  return out;
+}
+
+}  // namespace
+
 std::string criteria_dir() {
   if (const char* env = std::getenv("FRATE_CRITERIA_DIR"); env && *env) return env;
-#if defined(FRATE_CRITERIA_DIR)
-  return FRATE_CRITERIA_DIR;
-#else
+  for (const fs::path& d : criteria_candidates()) {
+    std::error_code ec;
+    if (fs::is_directory(d, ec)) return d.string();
+  }
   return "criteria";
-#endif
 }
 
 std::vector<std::string> shipped_criteria() {

@@ -31,6 +31,12 @@ double implied_speed_ft_per_s(const Model& m) {
   return 0.0;
 }
 
+double implied_accel_ft_per_s2(const Model& m) {
+  const Excit& e = m.input.excit;
+  if (!e.track.empty() && e.tspeed > 0.0) return e.taccel * 22.0 / 15.0;  // V = TSPEED + TACCEL·t, mph/s
+  return 0.0;
+}
+
 CriteriaEvaluator::CriteriaEvaluator(const CriteriaSet& set, const Model& model, double dt_s,
                                      double speed_ft_per_s)
     : CriteriaEvaluator(set, model, dt_s, speed_ft_per_s, static_loads(model)) {}
@@ -45,6 +51,7 @@ void CriteriaEvaluator::init(double dt_s, double speed_ft_per_s) {
   if (!(dt_s > 0.0)) throw ModelError(fmt::format("the step must be positive, not {}", dt_s));
   dt_ = dt_s;
   speed_ = speed_ft_per_s > 0.0 ? speed_ft_per_s : 0.0;
+  accel_ = speed_ > 0.0 ? implied_accel_ft_per_s2(model_) : 0.0;
   const double fs = 1.0 / dt_;
 
   for (std::size_t ci = 0; ci < set_.criteria.size(); ++ci) {
@@ -119,6 +126,7 @@ CriteriaReport CriteriaEvaluator::finish() {
   r.set_file = set_.file;
   r.dt_s = dt_;
   r.speed_ft_per_s = speed_;
+  r.accel_ft_per_s2 = accel_;
   r.samples = t_.size();
   r.t = t_;
   r.judged_from_s = judge_from_;
@@ -149,11 +157,29 @@ CriteriaReport CriteriaEvaluator::finish() {
       continue;
     }
     const ZeroPhaseFilter filter(c.filter, fs);
-    const std::size_t w = c.window.samples(dt_, speed_);
+    // a distance on a speed ramp: each window the distance from its start at that moment's speed
+    const bool ramp = c.window.distance_ft > 0.0 && accel_ != 0.0;
+    const std::size_t w = ramp ? 0 : c.window.samples(dt_, speed_);
+    std::vector<std::size_t> lengths;
+    if (ramp) {
+      lengths.reserve(t_.size() - i0);
+      for (std::size_t i = i0; i < t_.size(); ++i) {
+        std::size_t len = c.window.samples_at(t_[i], dt_, speed_, accel_);
+        // the ends never move back (t + τ(t) grows); a rounding tie is not let make them
+        if (!lengths.empty() && lengths.back() != std::numeric_limits<std::size_t>::max() && len < lengths.back() - 1)
+          len = lengths.back() - 1;
+        lengths.push_back(len);
+      }
+    }
     bool first = true;
     for (std::size_t k : slot.signals) {
       std::vector<double> y = filter.apply(signals_[k]);
-      Worst worst = worst_in_windows(std::span<const double>(y).subspan(i0), c.stat, w);
+      const std::span<const double> judged = std::span<const double>(y).subspan(i0);
+      Worst worst = ramp ? worst_in_windows(judged, c.stat, lengths) : worst_in_windows(judged, c.stat, w);
+      const std::size_t w_at = !ramp                                  ? w
+                               : worst.start < lengths.size() && lengths[worst.start] <= judged.size() - worst.start
+                                   ? lengths[worst.start]
+                                   : judged.size();  // no window fits: the whole judged signal
       worst.start += i0;
       // the worst instance; of equal ones, the one that got there first
       if (first || worse(c.compare, worst.value, out.worst) ||
@@ -164,11 +190,11 @@ CriteriaReport CriteriaEvaluator::finish() {
         out.unit = used_[k].unit;
         out.t_s = t_[std::min(worst.start, t_.size() - 1)];
         out.window_start = worst.start;
-        out.window_samples = w;
+        out.window_samples = w_at;
         out.signal = std::move(y);
       }
     }
-    out.distance_ft = speed_ > 0.0 ? out.t_s * speed_ : 0.0;
+    out.distance_ft = speed_ > 0.0 ? out.t_s * (speed_ + 0.5 * accel_ * out.t_s) : 0.0;
     out.margin = (c.compare == Compare::ge || c.compare == Compare::gt) ? out.worst - c.limit : c.limit - out.worst;
     out.margin_fraction = c.limit != 0.0 ? out.margin / std::fabs(c.limit) : std::numeric_limits<double>::quiet_NaN();
     out.pass = passes(c.compare, out.worst, c.limit);

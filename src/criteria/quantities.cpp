@@ -6,6 +6,7 @@
 // Accelerations come from the output channel table (channels.hpp), so the
 // kinematics of each point are derived once.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -15,6 +16,7 @@
 #include "frate/criteria.hpp"
 #include "frate/model.hpp"
 #include "frate/run.hpp"
+#include "frate/vehicle.hpp"
 
 namespace frate::criteria {
 
@@ -48,7 +50,8 @@ std::vector<std::string> quantity_families() {
   return {"wheel_load_ratio",      "truck_side_load_ratio",     "truck_side_lv",
           "axle_lateral_ratio",    "carbody_roll",              "carbody_vertical_acc",
           "carbody_lateral_acc",   "truck_vertical_acc",        "truck_lateral_acc",
-          "lading_corner_vertical_acc", "lading_corner_lateral_acc"};
+          "lading_corner_vertical_acc", "lading_corner_lateral_acc", "carbody_end_vertical_acc",
+          "carbody_end_lateral_acc"};
 }
 
 StaticLoads static_loads(const Model& m) {
@@ -137,6 +140,30 @@ std::vector<Quantity> quantities(const Model& m) {
   for (const ChannelRole& r : m.vehicle->criteria_channels())
     if (r.lading <= m.n_lading)
       add_channel(out, m, std::string(r.family), std::string(r.where), std::string(r.channel).c_str(), std::string(r.how));
+
+  // the car ends at floor level, from the vehicle's point kinematics (where it names them and
+  // the deck places the end: OR(1) B, OR(2) A not 0): z̈ and ẍ over g, no gravity component
+  const auto names = m.vehicle->point_names();
+  for (int b = 0; b < 2; ++b) {
+    const std::string_view point = b == 0 ? "carbody.floor_end.B" : "carbody.floor_end.A";
+    if (std::find(names.begin(), names.end(), point) == names.end()) continue;
+    if (m.input.vehic.or_[static_cast<std::size_t>(b)] == 0.0) continue;
+    for (int lateral = 0; lateral < 2; ++lateral) {
+      Quantity q;
+      q.family = lateral ? "carbody_end_lateral_acc" : "carbody_end_vertical_acc";
+      q.name = fmt::format("{}.{}", q.family, b == 0 ? "B" : "A");
+      q.unit = "g";
+      q.how = fmt::format("{} acceleration of the carbody at its {} end (y = {}OR({})), floor level (44.0 in above the "
+                          "rail, Section 7.1), on the centre line: {} of point {}, over g",
+                          lateral ? "lateral" : "vertical", b == 0 ? "B" : "A", b == 0 ? "+" : "-", b + 1,
+                          lateral ? "x''" : "z''", point);
+      q.value = [point, lateral](const Model& mm, const FrameView& f, const StaticLoads&) {
+        const PointMotion p = mm.vehicle->point_motion(mm, point, f);
+        return (lateral ? p.xdd : p.zdd) / mm.g;
+      };
+      out.push_back(std::move(q));
+    }
+  }
   return out;
 }
 

@@ -37,6 +37,9 @@ std::string criteria_table(const CriteriaReport& r) {
   if (!r.set_source.empty()) s += fmt::format(" SOURCE: {}\n", r.set_source);
   s += fmt::format(" EVALUATED ON EVERY INTEGRATION STEP: {} STEPS OF {:g} S", r.samples, r.dt_s);
   if (r.speed_ft_per_s > 0.0) s += fmt::format(", SPEED {:.4g} FT/S ({:.4g} MPH)", r.speed_ft_per_s, r.speed_ft_per_s * 15.0 / 22.0);
+  if (r.speed_ft_per_s > 0.0 && r.accel_ft_per_s2 != 0.0)
+    s += fmt::format(" AT T = 0, {:+.4g} FT/S2 ({:+.4g} MPH/S): DISTANCE WINDOWS AT EACH MOMENT'S SPEED", r.accel_ft_per_s2,
+                     r.accel_ft_per_s2 * 15.0 / 22.0);
   s += "\n";
   s += fmt::format(" JUDGED FROM T = {:g} S (STARTM); FILTERED FROM THE FIRST STEP\n", r.judged_from_s);
   if (r.interrupted) s += " THE RUN STOPPED EARLY: THE VERDICTS COVER THE STEPS TAKEN\n";
@@ -68,6 +71,7 @@ nlohmann::json criteria_json(const CriteriaReport& r) {
   j["samples"] = r.samples;
   j["judged_from_s"] = r.judged_from_s;
   j["speed_ft_per_s"] = r.speed_ft_per_s > 0.0 ? nlohmann::json(r.speed_ft_per_s) : nlohmann::json(nullptr);
+  j["accel_ft_per_s2"] = r.accel_ft_per_s2;
   j["interrupted"] = r.interrupted;
   j["failures"] = r.failures();
   j["all_pass"] = r.all_pass();

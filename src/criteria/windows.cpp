@@ -36,6 +36,25 @@ std::size_t WindowSpec::samples(double dt_s, double speed_ft_per_s) const {
   return static_cast<std::size_t>(std::llround(t / dt_s)) + 1;
 }
 
+double WindowSpec::seconds_at(double t_s, double v0_ft_per_s, double accel_ft_per_s2) const {
+  if (!(distance_ft > 0.0)) return time_s;
+  const double v = v0_ft_per_s + accel_ft_per_s2 * t_s;  // the speed at the window's start
+  if (!(v > 0.0))
+    throw ModelError(fmt::format("a window of {:g} ft needs a positive speed, not {:g} ft/s at t = {:g} s",
+                                 distance_ft, v, t_s));
+  const double disc = v * v + 2.0 * accel_ft_per_s2 * distance_ft;
+  if (disc < 0.0) return std::numeric_limits<double>::infinity();  // stops before it has gone D
+  // V·τ + a·τ²/2 = D, in the form without cancellation for small a
+  return 2.0 * distance_ft / (v + std::sqrt(disc));
+}
+
+std::size_t WindowSpec::samples_at(double t_s, double dt_s, double v0_ft_per_s, double accel_ft_per_s2) const {
+  const double t = seconds_at(t_s, v0_ft_per_s, accel_ft_per_s2);
+  if (!(t > 0.0) || !(dt_s > 0.0)) return 1;
+  if (!std::isfinite(t) || t / dt_s > 1e18) return std::numeric_limits<std::size_t>::max();
+  return static_cast<std::size_t>(std::llround(t / dt_s)) + 1;
+}
+
 std::string describe(const WindowSpec& w) {
   if (w.distance_ft > 0.0) return fmt::format("{:g} ft", w.distance_ft);
   if (w.time_s > 0.0) return fmt::format("{:g} s", w.time_s);
@@ -101,6 +120,90 @@ Worst worst_in_windows(std::span<const double> x, Stat stat, std::size_t window)
       case Stat::rms: break;
     }
     if (better) best = {v, start};
+  }
+  return best;
+}
+
+}  // namespace frate::criteria
+
+namespace frate::criteria {
+
+Worst worst_in_windows(std::span<const double> x, Stat stat, std::span<const std::size_t> lengths) {
+  const std::size_t n = x.size();
+  if (lengths.size() != n)
+    throw ModelError(fmt::format("{} window lengths for a signal of {} samples", lengths.size(), n));
+  Worst best{std::numeric_limits<double>::quiet_NaN(), 0};
+  if (n == 0) return best;
+  // the end (one past the last sample) of the window that starts at i
+  auto end_of = [&](std::size_t i) {
+    const std::size_t len = std::max<std::size_t>(lengths[i], 1);
+    return len > n - i ? n + 1 : i + len;  // n + 1: runs past the signal
+  };
+  for (std::size_t i = 1; i < n; ++i)
+    if (end_of(i) < end_of(i - 1) && end_of(i) <= n)
+      throw ModelError(fmt::format("the window that starts at sample {} ends before the one at {}", i, i - 1));
+  if (end_of(0) > n) return worst_in_windows(x, stat, n);  // no window fits: the whole signal
+
+  auto consider = [&](double v, std::size_t start) {
+    bool better = std::isnan(best.value);
+    if (!better) better = stat == Stat::min ? v < best.value : v > best.value;
+    if (better) best = {v, start};
+  };
+
+  if (stat == Stat::rms) {
+    double mean = 0.0;
+    for (double v : x) mean += v;
+    mean /= static_cast<double>(n);
+    double s1 = 0.0, s2 = 0.0;
+    std::size_t lo = 0, hi = 0, dropped = 0;  // the sums hold [lo, hi)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t e = end_of(i);
+      if (e > n) break;
+      for (; hi < e; ++hi) {
+        const double d = x[hi] - mean;
+        s1 += d, s2 += d * d;
+      }
+      for (; lo < i; ++lo, ++dropped) {
+        const double d = x[lo] - mean;
+        s1 -= d, s2 -= d * d;
+      }
+      const std::size_t w = hi - lo;
+      // the sums afresh once the start has moved a window length, so round-off does not build up
+      if (dropped >= w) {
+        s1 = s2 = 0.0;
+        for (std::size_t j = lo; j < hi; ++j) {
+          const double d = x[j] - mean;
+          s1 += d, s2 += d * d;
+        }
+        dropped = 0;
+      }
+      const double m = s1 / static_cast<double>(w);
+      consider(std::sqrt(std::max(0.0, s2 / static_cast<double>(w) - m * m)), i);
+    }
+    return best;
+  }
+
+  // monotonic deques of indices over [i, end): front is the window's max (hi) / min (lo)
+  std::deque<std::size_t> hi, lo;
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t e = end_of(i);
+    if (e > n) break;
+    for (; next < e; ++next) {
+      while (!hi.empty() && x[hi.back()] <= x[next]) hi.pop_back();
+      hi.push_back(next);
+      while (!lo.empty() && x[lo.back()] >= x[next]) lo.pop_back();
+      lo.push_back(next);
+    }
+    while (hi.front() < i) hi.pop_front();
+    while (lo.front() < i) lo.pop_front();
+    const double wmax = x[hi.front()], wmin = x[lo.front()];
+    switch (stat) {
+      case Stat::min: consider(wmax, i); break;
+      case Stat::max: consider(wmin, i); break;
+      case Stat::p2p: consider(wmax - wmin, i); break;
+      case Stat::rms: break;
+    }
   }
   return best;
 }

@@ -1,6 +1,7 @@
 // Sliding-window statistics against a brute force, and the windows' closed forms.
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "frate/criteria.hpp"
+#include "frate/errors.hpp"
 
 using namespace frate::criteria;
 
@@ -90,4 +92,80 @@ TEST(CriteriaWindows, DistanceWindowAtTheRunSpeed) {
   EXPECT_EQ(WindowSpec{}.samples(0.005, 0.0), 1u);
   EXPECT_EQ(describe(w), "5 ft");
   EXPECT_EQ(describe(t), "1 s");
+}
+
+// ---- distance windows on a speed ramp (EXCIT TACCEL) ---------------------------------
+
+namespace {
+
+// the brute force over windows of varying length: the window at i is [i, i + len[i]),
+// judged only when it ends inside the signal
+Worst brute_var(const std::vector<double>& x, Stat s, const std::vector<std::size_t>& len) {
+  Worst best{std::nan(""), 0};
+  for (std::size_t a = 0; a < x.size(); ++a) {
+    if (len[a] > x.size() - a) continue;
+    const std::vector<double> w(x.begin() + static_cast<std::ptrdiff_t>(a),
+                                x.begin() + static_cast<std::ptrdiff_t>(a + len[a]));
+    const Worst one = brute(w, s, w.size());
+    const bool better = std::isnan(best.value) || (s == Stat::min ? one.value < best.value : one.value > best.value);
+    if (better) best = {one.value, a};
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(CriteriaWindows, RampWindowIsTheClosedFormQuadraticRoot) {
+  // 5 ft from t = 2.5 s at V = 20 + 4t ft/s: V(2.5) = 30 ft/s, 30τ + 2τ² = 5,
+  // τ = (-30 + sqrt(900 + 40)) / 4
+  const WindowSpec w{0.0, 5.0};
+  const double tau = (-30.0 + std::sqrt(940.0)) / 4.0;
+  EXPECT_NEAR(w.seconds_at(2.5, 20.0, 4.0), tau, 1e-14);
+  EXPECT_NEAR(30.0 * tau + 2.0 * tau * tau, 5.0, 1e-12);  // the distance it covers
+  EXPECT_LT(tau, 5.0 / 30.0);                              // shorter than at constant speed
+  // no ramp: D / V; from rest: sqrt(2D/a)
+  EXPECT_DOUBLE_EQ(w.seconds_at(7.0, 25.0, 0.0), 0.2);
+  EXPECT_NEAR(w.seconds_at(0.0, 0.0 + 1e-300, 10.0), 1.0, 1e-12);  // sqrt(2·5/10)
+  // braking: 2 ft/s at -0.5 ft/s² stops after 4 ft, before 5 ft: an endless window
+  EXPECT_TRUE(std::isinf(w.seconds_at(0.0, 2.0, -0.5)));
+  EXPECT_EQ(w.samples_at(0.0, 0.005, 2.0, -0.5), std::numeric_limits<std::size_t>::max());
+  // braking that still covers it: 10 ft/s at -5 ft/s², 10τ - 2.5τ² = 5, τ = (10 - sqrt(50)) / 5
+  EXPECT_NEAR(w.seconds_at(0.0, 10.0, -5.0), (10.0 - std::sqrt(50.0)) / 5.0, 1e-14);
+  // samples at 5 ms: round(τ/dt) + 1
+  EXPECT_EQ(w.samples_at(2.5, 0.005, 20.0, 4.0), static_cast<std::size_t>(std::llround(tau / 0.005)) + 1);
+  // a time window does not depend on the speed
+  EXPECT_DOUBLE_EQ((WindowSpec{1.5, 0.0}).seconds_at(3.0, 10.0, 2.0), 1.5);
+  EXPECT_THROW((void)w.seconds_at(3.0, 10.0, -5.0), frate::ModelError);  // V(3) = -5 ft/s
+}
+
+TEST(CriteriaWindows, VaryingWindowsMatchBruteForce) {
+  std::mt19937 gen(11);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  std::vector<double> x(500);
+  for (double& v : x) v = nd(gen);
+  // 20 ft at 10 ft/s speeding up at 30 ft/s², dt = 5 ms: windows from 175 samples down to 46
+  const WindowSpec w{0.0, 20.0};
+  std::vector<std::size_t> len(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) len[i] = w.samples_at(0.005 * static_cast<double>(i), 0.005, 10.0, 30.0);
+  EXPECT_GT(len.front(), 150u);
+  EXPECT_LT(len.back(), 50u);
+  for (Stat s : {Stat::min, Stat::max, Stat::p2p, Stat::rms}) {
+    const Worst a = worst_in_windows(x, s, len), b = brute_var(x, s, len);
+    EXPECT_NEAR(a.value, b.value, 1e-9) << stat_name(s);
+    EXPECT_EQ(a.start, b.start) << stat_name(s);
+  }
+  // equal lengths are the fixed window's answer
+  const std::vector<std::size_t> fixed(x.size(), 37);
+  for (Stat s : {Stat::min, Stat::max, Stat::p2p, Stat::rms}) {
+    EXPECT_NEAR(worst_in_windows(x, s, fixed).value, worst_in_windows(x, s, 37).value, 1e-9) << stat_name(s);
+    EXPECT_EQ(worst_in_windows(x, s, fixed).start, worst_in_windows(x, s, 37).start) << stat_name(s);
+  }
+  // a window longer than the signal everywhere: the whole signal
+  const std::vector<std::size_t> endless(x.size(), std::numeric_limits<std::size_t>::max());
+  EXPECT_NEAR(worst_in_windows(x, Stat::p2p, endless).value, worst_in_windows(x, Stat::p2p, 9999).value, 0.0);
+  // an end that moves back, and a length table of the wrong size
+  std::vector<std::size_t> back(x.size(), 10);
+  back[100] = 3;
+  EXPECT_THROW((void)worst_in_windows(x, Stat::max, back), frate::ModelError);
+  EXPECT_THROW((void)worst_in_windows(x, Stat::max, std::vector<std::size_t>(3, 1)), frate::ModelError);
 }

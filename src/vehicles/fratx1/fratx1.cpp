@@ -4,6 +4,7 @@
 #include "vehicles/fratx1/fratx1.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <fmt/format.h>
@@ -222,13 +223,17 @@ constexpr std::string_view points[] = {
     "carbody.top.B",          "carbody.top.A",
     "lading1.attachment",     "lading2.attachment",     "lading3.attachment", "lading4.attachment",
     "lading1.corner",         "lading2.corner",         "lading3.corner",     "lading4.corner",
+    "carbody.floor_end.B",    "carbody.floor_end.A",
 };
+
+// Section 7.1 f: "Top of floor is assumed 44.0 inches from top of rail" (the deck has no floor height)
+constexpr double floor_above_rail_in = 44.0;
 
 }  // namespace
 
 std::span<const std::string_view> Fratx1::point_names() const { return points; }
 
-PointMotion Fratx1::point_motion(const Model&, std::string_view point, const FrameView& f) const {
+PointMotion Fratx1::point_motion(const Model& m, std::string_view point, const FrameView& f) const {
   const auto dis = [&](int k) { return f.y[2 * k + 1]; };
   const auto vel = [&](int k) { return f.y[2 * k]; };
   const auto acc = [&](int k) { return f.ydot[2 * k]; };
@@ -241,6 +246,19 @@ PointMotion Fratx1::point_motion(const Model&, std::string_view point, const Fra
     p.phi = pf(dis, dis(e)), p.phid = pf(vel, vel(e)), p.phidd = pf(acc, acc(e));
   };
   const double present = t_.present ? 1.0 : 0.0;
+  if (point == "carbody.floor_end.B" || point == "carbody.floor_end.A") {
+    // the car end (y = +|OR(1)| B, -|OR(2)| A) at floor level on the centre line, z_f = 44.0 in
+    // above the rail less the c.g.'s HAXL + HTRK + H/2; the torsion mode as Table 4-6 forms
+    // its lading terms (HL = z_f, RLAD = 0): roll c = sin(y·DREF)/SRIN3, z -z_f(1 - cos c), x -z_f sin c
+    const Vehic& v = m.input.vehic;
+    const double y = point.back() == 'B' ? std::fabs(v.or_[0]) : -std::fabs(v.or_[1]);
+    const double zf = floor_above_rail_in - (v.haxl + v.htrk + c_.h_half);
+    const double c = t_.present ? std::sin(y * std::numbers::pi / v.or_[0] / 2.0) / std::sqrt(v.inert[2] / 2.0) : 0.0;
+    fill([&](auto q, double eta) { return q(fx.x_c) - zf * q(fx.phi_c) + y * q(fx.alpha) - zf * std::sin(c) * eta; },
+         [&](auto q, double eta) { return q(fx.z_c) + y * q(fx.theta) - zf * (1.0 - std::cos(c)) * eta; },
+         [&](auto q, double eta) { return section_roll(q, c * eta); });
+    return p;
+  }
   for (int b = 0; b < 2; ++b) {
     const char side = b == 0 ? 'B' : 'A';
     auto roll = [&](auto q, double eta) { return section_roll(q, present * t_.c_phi[b] * eta); };
