@@ -8,7 +8,9 @@
 //   yaw-sway      a lateral cusp at each joint (AMP 0,1,0,0,1,0), the A truck L later
 //
 // The depth is the rectified sine's peak-to-peak, DIN (Section 6.3: ZI = AMP·DIN·(|sin| - 0.5)).
-// The track-geometry sources of the track issue are not on main yet: RECSIN it is.
+// RECSIN and not a track geometry file: for one periodic joint shape RECSIN is the exact
+// closed form, and a sampled file only approximates it (its interpolant rounds the joints'
+// cusps, which the criteria's accelerations see); docs/criteria.md, "Regimes".
 
 #include <string>
 #include <string_view>

@@ -1,6 +1,8 @@
 // The criteria file: the shipped sets read, and each malformed input's exact message.
 
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -67,6 +69,15 @@ TEST(CriteriaFile, ShippedSetsRead) {
     EXPECT_EQ(c.filter.high_Hz, 25.0);
   }
   for (const Criterion& c : load_criteria("aar-chapter-xi").criteria) EXPECT_FALSE(c.confirmed) << c.id;
+  // the 213.333 values were recalled, not confirmed: they stay marked
+  for (const Criterion& c : load_criteria("fra-213-333").criteria) EXPECT_FALSE(c.confirmed) << c.id;
+}
+
+TEST(CriteriaFile, TheBuildTreeFindsTheSourceSets) {
+  // no installed DATADIR/frate/criteria beside the test program: the source tree's folder
+  if (std::getenv("FRATE_CRITERIA_DIR")) GTEST_SKIP() << "FRATE_CRITERIA_DIR is set";
+  EXPECT_EQ(criteria_dir(), std::string(FRATE_SOURCE_DIR) + "/criteria");
+  EXPECT_EQ(shipped_criteria(), (std::vector<std::string>{"aar-chapter-xi", "fra-213-333", "fra-part238-appendix-c"}));
 }
 
 TEST(CriteriaFile, ErrorsNameFileLineColumnAndKey) {
