@@ -76,13 +76,16 @@ function(frate_library_settings target)
   target_compile_definitions(${target} PRIVATE
     FRATE_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}" FRATE_PLUGIN_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
     FRATE_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/frate"
-    FRATE_CRITERIA_DIR="${CMAKE_SOURCE_DIR}/criteria" FRATE_CRITERIA_DATADIR="${CMAKE_INSTALL_DATADIR}"
-    FRATE_CRITERIA_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/frate/criteria")
+    FRATE_CRITERIA_DIR="${CMAKE_SOURCE_DIR}/criteria")
   if(TOMLPP_INCLUDE_DIR)
     target_include_directories(${target} SYSTEM PRIVATE ${TOMLPP_INCLUDE_DIR})
     target_compile_definitions(${target} PRIVATE FRATE_HAVE_TOML=1 TOML_HEADER_ONLY=1)
   endif()
 endfunction()
+# where an installed frate finds the shipped criteria sets (bin/../DATADIR/frate/criteria);
+# on the one source that reads them, so that the other objects' flags do not change
+set_source_files_properties(src/criteria/criteria_file.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FRATE_CRITERIA_DATADIR=\"${CMAKE_INSTALL_DATADIR}\";FRATE_CRITERIA_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/frate/criteria\"")
 frate_library_settings(frate_lib)
 target_compile_options(frate_lib PRIVATE ${FRATE_WARNINGS})
 
