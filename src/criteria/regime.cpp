@@ -189,7 +189,8 @@ std::string write_regime_report(const RegimeResult& r, const std::string& dir) {
   std::string md;
   md += fmt::format("# {} regime: {}\n\n", regime_name(r.spec.regime), r.deck);
   md += fmt::format("Criteria set **{}**: {}  \nSource: {}\n\n", r.set.name, r.set.title, r.set.source);
-  md += fmt::format("Perturbation: {} on {:g}-ft rail, RECSIN inputs (Section 6.3), depth DIN = {:g} in "
+  md += fmt::format("Perturbation: {} on {:g}-ft rail, RECSIN inputs (Section 6.3: the joint shape in closed form, not a sampled track file, see "
+                    "docs/criteria.md, Regimes), depth DIN = {:g} in "
                     "peak-to-peak; speeds {:g} to {:g} mph ({} runs). The depth and the speed range are frate's "
                     "defaults, not taken from a standard (docs/criteria.md).\n\n",
                     r.spec.regime == Regime::twist_roll     ? "staggered joints, vertical"
