@@ -82,6 +82,10 @@ function(frate_library_settings target)
     target_compile_definitions(${target} PRIVATE FRATE_HAVE_TOML=1 TOML_HEADER_ONLY=1)
   endif()
 endfunction()
+# where an installed frate finds the shipped criteria sets (bin/../DATADIR/frate/criteria);
+# on the one source that reads them, so that the other objects' flags do not change
+set_source_files_properties(src/criteria/criteria_file.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FRATE_CRITERIA_DATADIR=\"${CMAKE_INSTALL_DATADIR}\";FRATE_CRITERIA_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/frate/criteria\"")
 frate_library_settings(frate_lib)
 target_compile_options(frate_lib PRIVATE ${FRATE_WARNINGS})
 
@@ -127,6 +131,8 @@ install(TARGETS frate_lib EXPORT frateTargets
 install(TARGETS frate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/frate DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${CMAKE_BINARY_DIR}/include/frate/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/frate)
+# the shipped criteria sets (issue 13): --criteria NAME finds them at bin/../DATADIR/frate/criteria
+install(DIRECTORY criteria/ DESTINATION ${CMAKE_INSTALL_DATADIR}/frate/criteria FILES_MATCHING PATTERN "*.toml")
 install(EXPORT frateTargets NAMESPACE frate:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frate)
 configure_package_config_file(cmake/frateConfig.cmake.in ${CMAKE_BINARY_DIR}/frateConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/frate)
