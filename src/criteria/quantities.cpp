@@ -141,13 +141,12 @@ std::vector<Quantity> quantities(const Model& m) {
     if (r.lading <= m.n_lading)
       add_channel(out, m, std::string(r.family), std::string(r.where), std::string(r.channel).c_str(), std::string(r.how));
 
-  // the car ends at floor level, from the vehicle's point kinematics (where it names them and
-  // the deck places the end: OR(1) B, OR(2) A not 0): z̈ and ẍ over g, no gravity component
+  // the car ends at floor level, from the vehicle's point kinematics (where it names them: a
+  // vehicle leaves out an end its deck does not place): z̈ and ẍ over g, no gravity component
   const auto names = m.vehicle->point_names();
   for (int b = 0; b < 2; ++b) {
     const std::string_view point = b == 0 ? "carbody.floor_end.B" : "carbody.floor_end.A";
     if (std::find(names.begin(), names.end(), point) == names.end()) continue;
-    if (m.input.vehic.or_[static_cast<std::size_t>(b)] == 0.0) continue;
     for (int lateral = 0; lateral < 2; ++lateral) {
       Quantity q;
       q.family = lateral ? "carbody_end_lateral_acc" : "carbody_end_vertical_acc";

@@ -115,7 +115,12 @@ Model build_fratx1(const Input& in, const CompatProfile& cp) {
     k.lading[i].c_z = c[8 + i];
     k.lading[i].c_x = c[14 + i];
   }
-  m.vehicle = std::make_shared<Fratx1>(k, t);
+  FloorEnds ends;
+  ends.y = {std::abs(v.or_[0]), -std::abs(v.or_[1])};
+  ends.z = FloorEnds::floor_above_rail_in - (v.haxl + v.htrk + v.h / 2.0);
+  if (t.present)
+    for (int b = 0; b < 2; ++b) ends.c_phi[b] = std::sin(ends.y[b] * pi / v.or_[0] / 2.0) / std::sqrt(v.inert[2] / 2.0);
+  m.vehicle = std::make_shared<Fratx1>(k, t, ends);
   return m;
 }
 

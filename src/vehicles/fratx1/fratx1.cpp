@@ -4,7 +4,6 @@
 #include "vehicles/fratx1/fratx1.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include <fmt/format.h>
@@ -226,14 +225,18 @@ constexpr std::string_view points[] = {
     "carbody.floor_end.B",    "carbody.floor_end.A",
 };
 
-// Section 7.1 f: "Top of floor is assumed 44.0 inches from top of rail" (the deck has no floor height)
-constexpr double floor_above_rail_in = 44.0;
-
 }  // namespace
 
-std::span<const std::string_view> Fratx1::point_names() const { return points; }
+Fratx1::Fratx1(ModelCore core, TorsionMode mode, FloorEnds ends) : c_(core), t_(mode), ends_(ends) {
+  // a car end the deck does not place (OR(1) B, OR(2) A of 0) is not a point
+  for (const std::string_view p : points)
+    if (!(p == "carbody.floor_end.B" && ends_.y[0] == 0.0) && !(p == "carbody.floor_end.A" && ends_.y[1] == 0.0))
+      point_names_.push_back(p);
+}
 
-PointMotion Fratx1::point_motion(const Model& m, std::string_view point, const FrameView& f) const {
+std::span<const std::string_view> Fratx1::point_names() const { return point_names_; }
+
+PointMotion Fratx1::point_motion(const Model&, std::string_view point, const FrameView& f) const {
   const auto dis = [&](int k) { return f.y[2 * k + 1]; };
   const auto vel = [&](int k) { return f.y[2 * k]; };
   const auto acc = [&](int k) { return f.ydot[2 * k]; };
@@ -250,10 +253,10 @@ PointMotion Fratx1::point_motion(const Model& m, std::string_view point, const F
     // the car end (y = +|OR(1)| B, -|OR(2)| A) at floor level on the centre line, z_f = 44.0 in
     // above the rail less the c.g.'s HAXL + HTRK + H/2; the torsion mode as Table 4-6 forms
     // its lading terms (HL = z_f, RLAD = 0): roll c = sin(y·DREF)/SRIN3, z -z_f(1 - cos c), x -z_f sin c
-    const Vehic& v = m.input.vehic;
-    const double y = point.back() == 'B' ? std::fabs(v.or_[0]) : -std::fabs(v.or_[1]);
-    const double zf = floor_above_rail_in - (v.haxl + v.htrk + c_.h_half);
-    const double c = t_.present ? std::sin(y * std::numbers::pi / v.or_[0] / 2.0) / std::sqrt(v.inert[2] / 2.0) : 0.0;
+    const int b = point.back() == 'B' ? 0 : 1;
+    const double y = ends_.y[static_cast<std::size_t>(b)];
+    const double zf = ends_.z;
+    const double c = ends_.c_phi[static_cast<std::size_t>(b)];
     fill([&](auto q, double eta) { return q(fx.x_c) - zf * q(fx.phi_c) + y * q(fx.alpha) - zf * std::sin(c) * eta; },
          [&](auto q, double eta) { return q(fx.z_c) + y * q(fx.theta) - zf * (1.0 - std::cos(c)) * eta; },
          [&](auto q, double eta) { return section_roll(q, c * eta); });

@@ -15,6 +15,7 @@
 // η* = η, or the lagged modal state when the compat switch asks.
 
 #include <array>
+#include <vector>
 
 #include "frate/model.hpp"
 #include "frate/vehicle.hpp"
@@ -44,6 +45,15 @@ struct TorsionMode {
   double two_zeta_omega = 0.0;        // 2ζω, 1/s
   bool modal_lag = false;             // CompatProfile::modal_lag_in_kinematics
   bool slot_slip = false;             // CompatProfile::lading_modal_rate_slot_slip
+};
+
+/// The car ends at floor level, the points carbody.floor_end.B|A: Section 7.1 f puts the top
+/// of the floor 44.0 in above the rail (the deck has no floor height).
+struct FloorEnds {
+  static constexpr double floor_above_rail_in = 44.0;
+  std::array<double, 2> y{};      // +|OR(1)| (B), -|OR(2)| (A): the ends from the c.g., in
+  double z = 0.0;                 // the floor from the c.g.: 44.0 - (HAXL + HTRK + H/2), in
+  std::array<double, 2> c_phi{};  // the torsion mode's section roll there, sin(y·DREF)/SRIN3
 };
 
 // ---- the named points, as linear forms (see the header comment) -----------------------
@@ -79,7 +89,7 @@ double carbody_x_at(const ModelCore& c, int b, double z, Q q, double modal) {
 
 class Fratx1 final : public Vehicle {
  public:
-  Fratx1(ModelCore core, TorsionMode mode) : c_(core), t_(mode) {}
+  Fratx1(ModelCore core, TorsionMode mode, FloorEnds ends);
   const ModelCore& core() const { return c_; }
   const TorsionMode& mode() const { return t_; }
 
@@ -104,6 +114,8 @@ class Fratx1 final : public Vehicle {
  private:
   ModelCore c_;
   TorsionMode t_;
+  FloorEnds ends_;
+  std::vector<std::string_view> point_names_;
 };
 
 /// The FRATX1 channel table (Table 4-5) and group titles (vehicles/fratx1/channels.cpp).
