@@ -188,20 +188,24 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
 
   const auto channels = frate::selected_channels(input);
   const frate::TimeHistory th = streamer ? streamer->statistics() : frate::tabulate(*model, results, channels);
-  // the listing after its head, in parts that are written one after another, never joined
-  std::vector<std::string> body;
-  body.push_back(frate::run_listing(*model, results));
-  if (streamer)
-    body.push_back(fmt::format("\nTIME HISTORY STREAMED TO timehistory.csv: {} ROWS; THE PRINTER PLOTS ARE LEFT OUT\n",
-                               streamer->rows()));
-  else if (!results.failure)
-    body.push_back(frate::printer_plots(input, th));
+  const std::string run_part = frate::run_listing(*model, results);
+  std::string criteria_part;
   int criteria_failures = 0;
   if (evaluator && !results.failure) {
     frate::criteria::CriteriaReport rep = evaluator->finish();
     rep.interrupted = results.interrupted;
-    body.push_back(criteria_outputs(rep, out_dir, criteria_failures));
+    criteria_part = criteria_outputs(rep, out_dir, criteria_failures);
   }
+  // the listing after its head; the printer plots go straight to the stream, a plot at a time
+  auto write_body = [&](std::ostream& os) {
+    os << run_part;
+    if (streamer)
+      os << fmt::format("\nTIME HISTORY STREAMED TO timehistory.csv: {} ROWS; THE PRINTER PLOTS ARE LEFT OUT\n",
+                        streamer->rows());
+    else if (!results.failure)
+      frate::write_printer_plots(os, input, th);
+    os << criteria_part;
+  };
   const char* status = results.failure ? "failed" : results.interrupted ? "interrupted" : "complete";
 
   if (!out_dir.empty()) {
@@ -216,7 +220,7 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
     {
       frate::AtomicFile listing(out / "listing.txt");
       listing.stream() << head;
-      for (const std::string& part : body) listing.stream() << part;
+      write_body(listing.stream());
       listing.commit();
     }
     std::vector<std::string> pics;
@@ -237,7 +241,7 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
       std::cout << '\n';
     }
   } else if (!quiet) {
-    for (const std::string& part : body) std::cout << part;
+    write_body(std::cout);
   }
   frate::cli::flush_stdout();
 

@@ -43,3 +43,14 @@ else
   printf '| empty | %s | 1 |\n| frate --version | %s | %s |\n| frate run fradx1 | %s | %s |\n' \
     "$e" "$v" "$(echo "scale=2; $v / $e" | bc)" "$r" "$(echo "scale=2; $r / $e" | bc)"
 fi
+
+# CPU time and page faults, steadier than wall time on a shared machine (perf, when allowed)
+if command -v perf >/dev/null 2>&1 && perf stat -e task-clock true >/dev/null 2>&1; then
+  echo
+  echo "perf stat -r 40 (CPU time, page faults):"
+  for cmd in "$WORK/empty" "$FRATE --version" "$FRATE run $DECK"; do
+    # shellcheck disable=SC2086
+    perf stat -r 40 -e task-clock,page-faults $cmd 2>&1 >/dev/null |
+      awk -v c="$cmd" '/task-clock/ {t=$1} /page-faults/ {f=$1} END {printf "  %-45s %6.2f ms CPU  %4d page faults\n", c, t, f}'
+  done
+fi

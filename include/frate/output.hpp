@@ -58,8 +58,8 @@ nlohmann::json summary_json(const Input& input, const CompatProfile& profile,
                             const Results& results, const TimeHistory& th);
 
 /// The classic line-printer plots of the selected groups (Section 4.3,
-/// Figures 4.8 to 4.14), one after another.
-std::string printer_plots(const Input& input, const TimeHistory& th);
+/// Figures 4.8 to 4.14), one after another, written to `os` a plot at a time.
+void write_printer_plots(std::ostream& os, const Input& input, const TimeHistory& th);
 
 /// One PNG and one SVG per selected group in `dir` (plot_NN_<title>.png/svg).
 /// Returns the paths written, without extension.

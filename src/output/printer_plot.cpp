@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ostream>
 
 #include <fmt/format.h>
 
@@ -138,17 +139,14 @@ std::string run_line(const Input& in) {
 
 }  // namespace
 
-std::string printer_plots(const Input& input, const TimeHistory& th) {
-  // one plot per group of consecutive channels, all rendered into one string reserved up front
+void write_printer_plots(std::ostream& os, const Input& input, const TimeHistory& th) {
+  // one plot per group of consecutive channels, each rendered into one buffer reserved up front
   PrinterPlot p;
   p.run_line = run_line(input);
   p.t = th.t;
   p.legends.resize(4);
-  std::size_t groups = 0;
-  for (std::size_t i = 0; i < th.series.size(); ++i)
-    groups += i == 0 || th.series[i].channel->group != th.series[i - 1].channel->group;
   std::string out;
-  out.reserve(groups * printer_plot_size(p));
+  out.reserve(printer_plot_size(p));
   for (std::size_t i = 0; i < th.series.size();) {
     p.group = th.series[i].channel->group;
     p.group_title = std::string(group_title(input.program, p.group));
@@ -158,9 +156,10 @@ std::string printer_plots(const Input& input, const TimeHistory& th) {
       p.legends.emplace_back(th.series[i].channel->title);
       p.curves.push_back(th.series[i].values);
     }
+    out.clear();
     append_printer_plot(out, p);
+    os << out;
   }
-  return out;
 }
 
 }  // namespace frate
