@@ -104,8 +104,8 @@ void apply_track_options(frate::Input& input, const TrackOptions& t) {
 std::string listing_head(const frate::Input& input, frate::Fidelity fid) {
   std::string head = frate::input_listing(input, mode_line(fid));
   if (!input.excit.track.empty()) {
-    (void)frate::make_track_rail_input(input);  // the file reads and covers the run
-    head += frate::track_listing(frate::read_track_geometry(frate::resolve_track_path(input))) + "\n";
+    // one streaming pass: the file is valid and covers the run; its statistics
+    head += frate::track_listing(frate::make_geometry_rail_input(input)->summary()) + "\n";
   }
   return head;
 }

@@ -106,6 +106,11 @@ struct Study {
   std::vector<StudyVariable> variables;  // in the order of the study file
   std::vector<StudySetting> settings;    // [set]
   std::optional<JointedTrack> track;     // [track], or implied by a varied track quantity
+  /// [track] file = "...": a track geometry file (docs/track.md) instead of the jointed-track
+  /// RECSIN; each case runs on it at its speed_mph (EXCIT TRACK, TSPEED). Resolved against
+  /// the study file's folder; "" = none.
+  std::string track_file;
+  double track_wheelbase_in = 0.0;  // [track] wheelbase_in: EXCIT TWBASE with a file
   std::vector<MetricSpec> metrics;
 };
 

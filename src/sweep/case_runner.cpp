@@ -45,7 +45,10 @@ void check_name(const Input& base, const Study& study, const std::string& group,
   } catch (const InputError& e) {
     throw InputError({study.source, 0, 0, group, name}, e.problem());
   }
-  if (study.track && set_by_track(name))
+  if (!study.track_file.empty() && (name == "TRACK" || name == "TSPEED" || name == "TWBASE"))
+    throw InputError({study.source, 0, 0, group, name},
+                     "the [track] file sets TRACK, TSPEED and TWBASE; vary speed_mph instead");
+  if (study.track && study.track_file.empty() && set_by_track(name))
     throw InputError({study.source, 0, 0, group, name},
                      "the [track] derives SINEIN, RECSIN, FQ, FQDOT, BETA and PHAS(1,3,4,6); vary speed_mph instead");
 }
@@ -70,7 +73,14 @@ Input case_input(const Input& base, const Study& study, const Case& c) {
     else if (v.name == k_track_rail_length) track->rail_length_ft = c.values[j];
     else set_variable(in, v.name, c.values[j]);
   }
-  if (track) {
+  if (track && !study.track_file.empty()) {
+    // a geometry file: EXCIT TRACK at the case's speed, which replaces SINEIN/RECSIN (docs/track.md)
+    in.excit.track = study.track_file;
+    in.excit.tspeed = track->speed_mph;
+    in.excit.twbase = study.track_wheelbase_in;
+    in.lines["TRACK"] = 0;
+    in.lines["TSPEED"] = 0;
+  } else if (track) {
     // the track's quantities come from the study file: say so
     try {
       apply_jointed_track(in, *track);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -10,7 +11,6 @@
 
 #include <fmt/format.h>
 
-#include <filesystem>
 
 #include "core/ascii.hpp"
 #include "frate/atomic_file.hpp"
@@ -436,6 +436,17 @@ Study parse_study(std::string_view text, const std::string& file_name) {
       for (const auto& [tk, tn] : in_file_order(*t)) {
         const std::string k(tk->str());
         if (k == "speed_mph") tr.speed_mph = rd.number(*tn, "track", k);
+        else if (k == "file") {
+          const std::filesystem::path f(rd.string(*tn, "track", k));
+          if (f.empty()) throw rd.error(tn->source(), "track", k, "the track file name is empty");
+          const std::filesystem::path folder = std::filesystem::path(file_name).parent_path();
+          // absolute: TRACK would otherwise resolve against the deck's folder
+          st.track_file = std::filesystem::absolute(f.is_absolute() ? f : folder / f).lexically_normal().string();
+        } else if (k == "wheelbase_in") {
+          st.track_wheelbase_in = rd.number(*tn, "track", k);
+          if (!(st.track_wheelbase_in >= 0.0))
+            throw rd.error(tn->source(), "track", k, "the truck wheelbase must not be negative");
+        }
         else if (k == "rail_length_ft") tr.rail_length_ft = rd.number(*tn, "track", k);
         else if (k == "joints") {
           try {
@@ -444,8 +455,18 @@ Study parse_study(std::string_view text, const std::string& file_name) {
             throw rd.error(tn->source(), "track", k, e.problem());
           }
         } else {
-          throw rd.error(tk->source(), "track", k, "unknown key (speed_mph, rail_length_ft, joints)");
+          throw rd.error(tk->source(), "track", k, "unknown key (speed_mph, rail_length_ft, joints, file, wheelbase_in)");
         }
+      }
+      // a geometry file has its own joints
+      if (!st.track_file.empty()) {
+        for (const char* k : {"rail_length_ft", "joints"})
+          if (const toml::node* kn = t->get(k))
+            throw rd.error(kn->source(), "track", k,
+                           "a track file brings its own joints: rail_length_ft and joints are for the jointed-track "
+                           "RECSIN (docs/sweep.md)");
+      } else if (st.track_wheelbase_in != 0.0) {
+        throw rd.error(at, "track", "wheelbase_in", "wheelbase_in needs a track file (file = \"...\")");
       }
       st.track = tr;
       track_table = true;
@@ -528,6 +549,11 @@ Study parse_study(std::string_view text, const std::string& file_name) {
     if (v.is_track() && !st.track) st.track = JointedTrack{};
     if (v.name == k_track_speed) varies_speed = true;
   }
+  if (!st.track_file.empty())
+    for (const auto& v : st.variables)
+      if (v.name == k_track_rail_length)
+        throw InputError({file_name, 0, 0, "variables", v.name},
+                         "a track file brings its own joints: rail_length_ft cannot vary with [track] file");
   if (st.track && !varies_speed && !(st.track->speed_mph > 0.0))
     throw InputError({file_name, 0, 0, "track", "speed_mph"},
                      "the track needs speed_mph, in [track] or in [variables]");

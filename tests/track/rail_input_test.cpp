@@ -182,16 +182,14 @@ TEST(TrackRailInput, JointedTrackFileMatchesRecsinAt16MphALeading) {
   track.excit.tspeed = 16.0;
   track.excit.bfront = false;
   const Deviation d = compare(recsin, track);
-  // the difference sits at the joints' cusps (a slope jump), which no smooth interpolant
-  // of 1 ft samples follows (docs/track.md §2): 0.70 % on ZI, 16 % on ZID at 1 ft
-  EXPECT_LT(d.zi, 0.0075);
-  EXPECT_LT(d.zid, 0.18);
-  // at 0.5 ft the cusp error shrinks as h^1.5 on ZI (under 0.5 %) and h^0.5 on ZID
+  // the interpolant keeps the cusps (docs/track.md §2): what is left is the cubics'
+  // error between samples, O(h^4) on ZI and O(h^3) on ZID: 4.5e-7 and 1.1e-5 at 1 ft
+  EXPECT_LT(d.zi, 2e-6);
+  EXPECT_LT(d.zid, 5e-5);
   write_jointed(dir / "jointed.csv", recsin.excit.din, 0.0, 39.0, 600.0, 0.5);
   const Deviation fine = compare(recsin, track);
-  EXPECT_LT(fine.zi, 0.005);
-  EXPECT_LT(fine.zi, 0.45 * d.zi);
-  EXPECT_LT(fine.zid, 0.8 * d.zid);
+  EXPECT_LT(fine.zi, d.zi / 8.0);  // 1.3e-8 and 6.0e-7 at 0.5 ft
+  EXPECT_LT(fine.zid, d.zid / 4.0);
   std::filesystem::remove_all(dir);
 }
 
@@ -203,39 +201,50 @@ TEST(TrackRailInput, JointedTrackFileMatchesRecsinBLeading) {
   recsin.excit.phas[3] = -lag;
   recsin.excit.phas[5] = -lag + 90.0;
   const auto dir = temp_dir();
-  // the B (leading) truck at L at t = 0, where its phase is 0: cusps off the 1 ft grid
-  write_jointed(dir / "jointed_b.csv", recsin.excit.din, recsin.vehic.l / 12.0, 39.0, 600.0);
+  // the B (leading) truck at 5 ft + L at t = 0, where its phase is 0: every cusp halfway
+  // between two samples. (TSTART = 5 ft: a cusp in the file's first three intervals has no
+  // one-sided cubic on its left and is rounded as a spline would: 0.26 % on ZI, 5.6 % on
+  // ZID for the cusp at 1.5 ft with TSTART = 0)
+  write_jointed(dir / "jointed_b.csv", recsin.excit.din, 5.0 + recsin.vehic.l / 12.0, 39.0, 600.0);
   Input track = fradx1();
   track.excit.track = (dir / "jointed_b.csv").string();
   track.excit.tspeed = 16.0;
+  track.excit.tstart = 5.0;
   track.excit.bfront = true;
   const Deviation d = compare(recsin, track);
-  EXPECT_LT(d.zi, 0.008);  // 0.74 %: the cusps fall between samples
-  EXPECT_LT(d.zid, 0.19);
+  EXPECT_LT(d.zi, 2e-6);  // 4.2e-7
+  EXPECT_LT(d.zid, 5e-5);  // 9.8e-6 (at t = 0 the B truck is on a cusp: the forward slope, as RECSIN's)
   std::filesystem::remove_all(dir);
 }
 
 // the equivalence: the whole FRATX1 example run (documented model, 16 mph, SHAPE
-// = 1) on a geometry file of the jointed track sampled at 0.5 ft against the RECSIN run.
-// Every displacement, angle and force channel is within 0.5 % relative RMS; the
-// acceleration channels (g) are not: the joints' cusps are slope jumps that a smooth
-// interpolant rounds, and the trucks' accelerations see that (up to 29 %, truck A vertical)
-TEST(TrackRailInput, AJointedTrackFileRunsAsRecsinDoes) {
+// = 1) on a geometry file of the jointed track sampled at 1 ft against the RECSIN run,
+// every channel within 0.5 % relative RMS (the interpolant keeps the joints' cusps,
+// docs/track.md §2). With A leading (TSTART = 0) the left rail's cusps fall on samples,
+// the right rail's halfway between; with B leading both rails' fall between samples.
+void expect_runs_as_recsin(bool b_leads, double worst_allowed) {
   Input recsin = fradx1();
   apply_jointed_track(recsin, JointedTrack{16.0, 39.0, Joints::staggered});
+  if (b_leads) {
+    const double lag = 180.0 * (recsin.vehic.l / 12.0) / 39.0;
+    recsin.excit.phas[3] = -lag;
+    recsin.excit.phas[5] = -lag + 90.0;
+  }
   const auto dir = temp_dir();
-  write_jointed(dir / "jointed.csv", recsin.excit.din, 0.0, 39.0, 600.0, 0.5);
+  write_jointed(dir / "jointed.csv", recsin.excit.din, b_leads ? recsin.vehic.l / 12.0 : 0.0, 39.0, 600.0, 1.0);
   Input track = fradx1();
   track.excit.track = "jointed.csv";
   track.source = (dir / "deck.nml").string();
   track.excit.tspeed = 16.0;
-  track.excit.bfront = false;
+  track.excit.bfront = b_leads;
   const CompatProfile cp = compat_profile(Fidelity::documented, Program::FRATX1);
   const Model a = build_model(recsin, cp), b = build_model(track, cp);
   const Results ra = run(a, run_options(recsin)), rb = run(b, run_options(track));
   ASSERT_FALSE(ra.failure || rb.failure);
   ASSERT_EQ(ra.history.size(), rb.history.size());
   int compared = 0;
+  double worst = 0.0;
+  std::string worst_key;
   for (const Channel& ch : all_channels(Program::FRATX1)) {
     double e2 = 0.0, r2 = 0.0;
     for (std::size_t i = 0; i < ra.history.size(); ++i) {
@@ -244,10 +253,86 @@ TEST(TrackRailInput, AJointedTrackFileRunsAsRecsinDoes) {
       r2 += x * x;
     }
     if (r2 == 0.0) continue;  // an input the example leaves at zero
-    EXPECT_LT(std::sqrt(e2 / r2), ch.unit == "g" ? 0.30 : 0.005) << ch.key;
+    const double rel = std::sqrt(e2 / r2);
+    EXPECT_LT(rel, 0.005) << ch.key;
+    if (rel > worst) worst = rel, worst_key = ch.key;
     ++compared;
   }
   EXPECT_GT(compared, 50);
+  EXPECT_LT(worst, worst_allowed) << worst_key;  // docs/track.md §2 gives the measured figure
+  std::filesystem::remove_all(dir);
+}
+
+// measured worst channel: 3.3e-3 (carbody vertical acceleration at A) with A leading, all
+// of it from one RK4 stage, t = 14.0625 s, where the A truck stands exactly on a cusp: the
+// interpolant gives the forward slope there, RECSIN's |sin| the backward one (the sign of
+// the rounded sin(kπ)); 1.1e-4 (truck B lateral acceleration) with B leading
+TEST(TrackRailInput, AJointedTrackFileRunsAsRecsinDoes) { expect_runs_as_recsin(false, 0.004); }
+
+TEST(TrackRailInput, AJointedTrackFileRunsAsRecsinDoesBLeading) { expect_runs_as_recsin(true, 5e-4); }
+
+// a long geometry file of smooth curves and joints, 1 ft apart, with comments on the way
+void write_route(const std::filesystem::path& p, int samples) {
+  std::ofstream f(p);
+  f << "# a route\ndistance_ft,surface_in,crosslevel_in,alignment_in,gauge_in\n";
+  for (int i = 0; i < samples; ++i) {
+    const double s = i;
+    if (i % 5000 == 17) f << "# milepost\n\n";
+    f << fmt::format("{},{:.6f},{:.6f},{:.6f},0\n", s, 0.3 * std::sin(s / 70.0) - 0.25 * std::fabs(std::sin(pi * s / 39.0)),
+                     0.1 * std::cos(s / 33.0), 0.2 * std::sin(s / 150.0));
+  }
+}
+
+TEST(TrackRailInput, AFileReadThroughAWindowGivesTheWholeFilesAnswer) {
+  const auto dir = temp_dir();
+  const auto path = dir / "route.csv";
+  const int samples = 30000;  // 5.7 miles: the window refills many times
+  write_route(path, samples);
+  TrackRun run;
+  run.speed_in_per_s = 704.0;  // 40 mph
+  run.truck_spacing_in = 486.0;
+  run.wheelbase_in = 66.0;
+  run.start_in = 486.0 + 33.0;
+  const TrackGeometry whole = read_track_geometry(path.string());
+  const GeometryRailInput mem(whole, run);
+  const GeometryRailInput file(path.string(), scan_track_geometry(path.string()), run);
+  const double t_end = (12.0 * (samples - 1) - run.start_in - 33.0) / run.speed_in_per_s;
+  std::size_t widest = 0;
+  const auto same = [&](double t) {
+    RailSample a, b;
+    mem.evaluate(t, a);
+    file.evaluate(t, b);
+    for (std::size_t i = 0; i < 6; ++i) {
+      ASSERT_EQ(a.zi[i], b.zi[i]) << t;
+      ASSERT_EQ(a.zid[i], b.zid[i]) << t;
+    }
+    widest = std::max(widest, file.window_samples());
+  };
+  // forward at the RK4 stage times, then jumps back (a rerun) and beyond the file's ends
+  for (double t = 0.0; t <= t_end; t += 0.0025) same(t);
+  for (double t : {0.0, 300.0, 12.5, t_end, -3.0, 1e6, 77.7}) same(t);
+  // the window holds the trucks' span and a chunk ahead, not the file
+  EXPECT_LT(widest, 2 * GeometryRailInput::k_chunk + 600);
+  EXPECT_GT(widest, GeometryRailInput::k_chunk);
+  EXPECT_EQ(file.summary().samples, static_cast<std::size_t>(samples));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TrackRailInput, AFileThatChangesDuringTheRunIsNamed) {
+  const auto dir = temp_dir();
+  const auto path = dir / "route.csv";
+  write_route(path, 20000);
+  TrackRun run;
+  run.speed_in_per_s = 704.0;
+  run.truck_spacing_in = 486.0;
+  run.start_in = 486.0;
+  const GeometryRailInput file(path.string(), scan_track_geometry(path.string()), run);
+  RailSample r;
+  file.evaluate(0.0, r);
+  write_route(path, 9000);  // shorter now
+  EXPECT_EQ(error_of([&] { file.evaluate(150.0, r); }),
+            fmt::format("track file '{}' changed since it was checked: it now ends before sample 9001 of 20000",
+                        path.string()));
   std::filesystem::remove_all(dir);
 }
 
