@@ -25,6 +25,7 @@
 #include "frate/run.hpp"
 #include "frate/atomic_file.hpp"
 #include "frate/run_options.hpp"
+#include "frate/spectra.hpp"
 #include "frate/track_geometry.hpp"
 #include "exit_codes.hpp"
 #include "outputs_guard.hpp"
@@ -86,6 +87,8 @@ struct TrackOptions {
   std::string file;
   std::optional<double> speed_mph;
   bool every_step = false;
+  std::optional<double> sample_hz;  // --sample-hz: stored frames every 1/F s
+  std::string psd;                  // --psd: channels whose Welch PSD goes into summary.json
 };
 
 void apply_track_options(frate::Input& input, const TrackOptions& t) {
@@ -153,11 +156,19 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
   std::optional<frate::AtomicFile> stream_csv;
   std::optional<frate::StreamingHistory> streamer;
   frate::ObserverList observers;
+  std::vector<const frate::Channel*> psd;
+  long stored_every = 1;
+  if (!track.psd.empty()) {
+    if (track.stream)
+      throw frate::InputError({"command line", 0, 0, "", "--psd"},
+                              "--psd needs the stored history, which --stream does not keep: drop one of them");
+    psd = frate::psd_channels(input.program, track.psd);
+  }
   try {
     model.emplace(frate::build_model(input, profile));
     frate::RunOptions options = frate::run_options(input);
-    if (track.every_step) {
-      options.print_every_steps = 1;
+    if (track.every_step || track.sample_hz) {
+      options.print_every_steps = track.every_step ? 1 : frate::sample_every_steps(input, *track.sample_hz);
       // a run is held in memory: the same bound on stored frames as run_options()'s
       const frate::StoredFrames n = frate::stored_frames(model->n_steps, model->deltat, options);
       if (n.history + n.debug > frate::max_stored_frames)
@@ -166,6 +177,10 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
                                             "STOPTM - STARTM or drop --every-step",
                                             n.history + n.debug, frate::max_stored_frames));
     }
+    stored_every = options.print_every_steps > 0 ? options.print_every_steps : 1;
+    if (!psd.empty())  // enough frames for a spectrum, before the run
+      (void)frate::psd_segment(static_cast<std::size_t>(
+          frate::stored_frames(model->n_steps, model->deltat, options).history));
     options.cancel = frate::cli::interrupt_flag();
     if (track.stream) {  // rows as the run goes; no history frame is kept in memory
       stream_csv.emplace(out / "timehistory.csv");
@@ -227,6 +242,8 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
       summary["run"]["stored_frames"] = streamer->rows();
       summary["run"]["streamed"] = true;
     }
+    if (!psd.empty() && results.history.size() >= 64)
+      summary["psd"] = frate::run_psd_json(*model, results, stored_every, psd);
     write_summary(out, std::move(summary), status);
     if (!quiet) {
       std::cout << fmt::format("wrote {}/listing.txt, timehistory.csv ({} rows, {} channels), summary.json",
@@ -290,6 +307,12 @@ int main(int argc, char** argv) {
       ->needs(run->get_option("--out"));
   run->add_flag("--every-step", track_opts.every_step,
                 "store and write every integration step (timehistory.csv at the integration rate), not IPRINT's");
+  run->add_option("--sample-hz", track_opts.sample_hz,
+                  "store and write the steps F times a second (1/(F DELTAT) a whole number), not IPRINT's")
+      ->excludes(run->get_option("--every-step"));
+  run->add_option("--psd", track_opts.psd,
+                  "the Welch PSD of these channels (keys or G.C, comma separated) into summary.json")
+      ->needs(run->get_option("--out"));
   CriteriaOptions criteria_opts;
   add_criteria_options(run, criteria_opts);
   bool force = false;
