@@ -170,12 +170,15 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
     if (track.every_step || track.sample_hz) {
       options.print_every_steps = track.every_step ? 1 : frate::sample_every_steps(input, *track.sample_hz);
       // a run is held in memory: the same bound on stored frames as run_options()'s
+      // (streamed, the history is not held)
       const frate::StoredFrames n = frate::stored_frames(model->n_steps, model->deltat, options);
-      if (n.history + n.debug > frate::max_stored_frames)
+      const long held = (track.stream ? 0 : n.history) + n.debug;
+      const char* opt = track.every_step ? "--every-step" : "--sample-hz";
+      if (held > frate::max_stored_frames)
         throw frate::InputError({input.source, 0, 0, "CONTRL", "STOPTM"},
-                                fmt::format("--every-step would store {} frames, more than {}: shorten "
-                                            "STOPTM - STARTM or drop --every-step",
-                                            n.history + n.debug, frate::max_stored_frames));
+                                fmt::format("{} would store {} frames, more than {}: shorten "
+                                            "STOPTM - STARTM, lower the rate or add --stream",
+                                            opt, held, frate::max_stored_frames));
     }
     stored_every = options.print_every_steps > 0 ? options.print_every_steps : 1;
     if (!psd.empty())  // enough frames for a spectrum, before the run

@@ -139,6 +139,17 @@ TEST(Spectra, TheCommandWritesAtTheRateAndThePsdInTheSummary) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.output, "frate: command line: variable --psd: no such FRATX1 channel '3.9' (give \"G.C\", IPLOT "
                       "group.curve, or a key, docs/outputs.md)\n");
+  // a rate that would hold more frames than a run keeps in memory (2,098,101 history + 3
+  // DEBUG): --stream holds none
+  std::string text = test::example("fradx1.nml");
+  text.replace(text.find("STOPTM=19.0"), 11, "STOPTM=10500.");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "long.nml") << text;
+  r = frate("run " + (dir / "long.nml").string() + " --out " + (dir / "out").string() + " --sample-hz 200");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "frate: " + (dir / "long.nml").string() +
+                          ": group CONTRL, variable STOPTM: --sample-hz would store 2098104 frames, more than 2000000: "
+                          "shorten STOPTM - STARTM, lower the rate or add --stream\n");
   std::filesystem::remove_all(dir);
 }
 
