@@ -138,9 +138,11 @@ class TrackInterpolant {
   /// Fits a window: samples x[0..n) with values y[c][0..n). `file_start`/`file_end`: the
   /// window holds the file's first/last sample (the end intervals are fitted from one side);
   /// otherwise the `support` intervals at that end are not valid. Allocates only when the
-  /// window is larger than any before.
+  /// window is larger than reserve() made room for.
   void fit(std::span<const double> x, const std::array<std::span<const double>, 3>& y, bool file_start,
            bool file_end);
+  /// Room for windows of n samples, so that fitting one allocates nothing.
+  void reserve(std::size_t n);
   /// True when every xq in [lo, hi] lies in a valid interval (or beyond a file end).
   bool covers(double lo, double hi) const;
   /// Values and slopes dy/dx of the three channels at xq; `hint` an interval index to

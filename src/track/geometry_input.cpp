@@ -42,6 +42,7 @@ struct GeometryRailInput::Window {
   void reserve(std::size_t n) {
     s.reserve(n);
     for (auto& c : y) c.reserve(n);
+    interp.reserve(n);
   }
   void fit() {
     interp.fit(s, {y[0], y[1], y[2]}, first == 0, at_end);

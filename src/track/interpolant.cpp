@@ -190,6 +190,12 @@ void TrackInterpolant::fit(std::span<const double> xs, const std::array<std::spa
   }
 }
 
+void TrackInterpolant::reserve(std::size_t n) {
+  x_.reserve(n);
+  piece_.reserve(n);
+  d3_.reserve(n);
+}
+
 bool TrackInterpolant::covers(double lo, double hi) const {
   if (hi_ <= lo_) return false;
   return (file_start_ || lo >= x_[lo_]) && (file_end_ || hi <= x_[hi_]);

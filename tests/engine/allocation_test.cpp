@@ -3,8 +3,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <new>
+
+#include <fmt/format.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -84,6 +90,36 @@ TEST(EngineAllocation, TheLoopAllocatesNothing) {
     EXPECT_GT(a, 0);  // the counter works: the setup does allocate
     EXPECT_EQ(a, b) << fidelity_name(fid);
   }
+}
+
+// on a track file the window refills as the car goes (docs/track.md §2): into the room
+// reserved when the rail input was built, so a run of many refills allocates no more
+// than a run of none
+TEST(EngineAllocation, TheTrackWindowRefillsWithoutAllocating) {
+  const auto dir = std::filesystem::temp_directory_path() / fmt::format("frate_alloc_track_{}", ::getpid());
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir / "route.csv");
+    f << "distance_ft,surface_in,crosslevel_in,alignment_in,gauge_in\n";
+    for (int i = 0; i <= 30000; ++i)
+      f << fmt::format("{},{:.5f},{:.5f},{:.5f},0\n", i, 0.3 * std::sin(i / 45.0), 0.1 * std::cos(i / 31.0),
+                       0.2 * std::sin(i / 120.0));
+  }
+  Input in = testing::fratx1_example();
+  in.excit.track = (dir / "route.csv").string();
+  in.excit.tspeed = 40.0;
+  RunOptions o = run_options(in);
+  o.debug_frames = false;
+  o.store_from_s = 1e9;  // store nothing
+  in.contrl.stoptm = 1.0;
+  const Model short_run = build_model(in, compat_profile(Fidelity::documented, Program::FRATX1));
+  in.contrl.stoptm = 450.0;  // 26,400 ft: six refills of 4,096 samples
+  const Model long_run = build_model(in, compat_profile(Fidelity::documented, Program::FRATX1));
+  const long a = allocations_of_a_run(short_run, o);
+  const long b = allocations_of_a_run(long_run, o);
+  EXPECT_GT(a, 0);
+  EXPECT_EQ(a, b);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
