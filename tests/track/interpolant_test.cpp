@@ -135,7 +135,8 @@ TEST(TrackInterpolant, AWindowGivesTheSameCubicsAsTheWhole) {
   }
   const TrackInterpolant whole(x, y);
   const std::size_t sup = TrackInterpolant::support;
-  for (const auto& [a, b] : {std::pair<std::size_t, std::size_t>{0, 700}, {500, 1400}, {1390, 3001}, {37, 80}}) {
+  for (const auto& ab : {std::pair<std::size_t, std::size_t>{0, 700}, {500, 1400}, {1390, 3001}, {37, 80}}) {
+    const std::size_t a = ab.first, b = ab.second;  // window [a, b) of the samples
     TrackInterpolant w;
     const auto span = [&](const std::vector<double>& v) { return std::span<const double>(v).subspan(a, b - a); };
     w.fit(span(x), {span(y[0]), span(y[1]), span(y[2])}, a == 0, b == x.size());
