@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "frate/errors.hpp"
 #include "frate/track_geometry.hpp"
@@ -163,6 +166,68 @@ TEST(TrackReader, FilesAreBoundedAndRegular) {
   EXPECT_EQ(error_of([&] { read_track_geometry(f.string(), opt); }),
             "track file '" + f.string() + "' is 124 bytes, more than the limit of 100 bytes");
   EXPECT_EQ(read_track_geometry(f.string()).s_in.size(), 4u);
+  std::filesystem::remove_all(dir);
+}
+
+// the streaming scan gives the messages of the whole-file parse, with the same lines, and
+// the statistics of the geometry it would have read
+TEST(TrackReader, TheScanFindsWhatTheParseFinds) {
+  const auto dir = std::filesystem::temp_directory_path() / "frate_track_scan_test";
+  std::filesystem::create_directories(dir);
+  const auto f = dir / "t.csv";
+  const auto both = [&](const std::string& text) {
+    std::ofstream(f, std::ios::binary) << text;
+    const std::string a = error_of([&] { scan_track_geometry(f.string()); });
+    const std::string b = error_of([&] { parse_track_geometry(text, f.string()); });
+    EXPECT_EQ(a, b);
+    return a;
+  };
+  const std::string rows = "0,0,0,0,0\n1,0,0,0,0\n2,0,0,0,0\n";
+  EXPECT_EQ(both(per_rail_header + rows + "39,0,0,0,0\n40,0,0,0,0\n41,0,0,0,0\n"),
+            f.string() + ":5: variable distance_ft: gap: 37 ft from the sample before (line 4) is more than 10 x the "
+                         "median spacing 1 ft (10 ft); fill the gap or split the file");
+  EXPECT_EQ(both(per_rail_header + rows + "3,0,nan,0,0\n"),
+            f.string() + ":5:5: variable right_vertical_in: 'nan' is not a finite number: fill or cut the dropout");
+  EXPECT_EQ(both(per_rail_header + rows + "1.5,0,0,0,0\n"),
+            f.string() + ":5:1: variable distance_ft: the distance 1.5 ft does not increase (the sample before, line "
+                         "4, is at 2 ft)");
+  EXPECT_EQ(both("distance_ft,left_vertical_cm,right_vertical_in,left_alignment_in,right_alignment_in\n"),
+            f.string() + ":1:13: variable left_vertical_cm: unknown unit 'cm' in column 'left_vertical_cm': geometry is "
+                         "in in or mm");
+
+  // many distinct spacings (a measured file): the median and the first gap in file order
+  std::string text = "# measured\n" + per_rail_header;
+  double s = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    text += fmt::format("{:.6f},{:.4f},0,0,0\n", s, 0.01 * (i % 17));
+    s += 0.9 + 0.2 * ((i * 7919) % 1000) / 1000.0;  // 0.9 .. 1.1 ft, 1000 distinct values
+    if (i == 2000) s += 30.0;                          // a gap after line 2003
+  }
+  EXPECT_EQ(both(text), f.string() + ":2004: variable distance_ft: gap: 30.9 ft from the sample before (line 2003) "
+                                     "is more than 10 x the median spacing 1 ft (10 ft); fill the gap or split the "
+                                     "file");
+  text = "# measured\n" + per_rail_header;
+  s = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    text += fmt::format("{:.6f},{:.4f},0,{:.4f},0\n", s, 0.01 * (i % 17), -0.02 * (i % 5));
+    s += 0.9 + 0.2 * ((i * 7919) % 1000) / 1000.0;
+  }
+  std::ofstream(f, std::ios::binary) << text;
+  const TrackSummary scan = scan_track_geometry(f.string());
+  const TrackSummary mem = summarize(parse_track_geometry(text, f.string()));
+  EXPECT_EQ(scan.samples, 3000u);
+  EXPECT_EQ(scan.spacing_median_in, mem.spacing_median_in);
+  // the histogram's median is the spacing of rank n/2, to the 24 bits of its bin
+  const TrackGeometry g = parse_track_geometry(text, f.string());
+  std::vector<double> d;
+  for (std::size_t i = 0; i + 1 < g.s_in.size(); ++i) d.push_back(g.s_in[i + 1] - g.s_in[i]);
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  EXPECT_NEAR(scan.spacing_median_in, d[d.size() / 2], 1e-7 * d[d.size() / 2]);
+  EXPECT_EQ(scan.spacing_min_in, mem.spacing_min_in);
+  EXPECT_EQ(scan.spacing_max_in, mem.spacing_max_in);
+  EXPECT_EQ(track_listing(scan), track_listing(mem));
+  EXPECT_EQ(scan.checkpoints.size(), 3u);  // samples 0, 1024, 2048
+  EXPECT_EQ(scan.checkpoints[1].line, 1024 + 3);
   std::filesystem::remove_all(dir);
 }
 
