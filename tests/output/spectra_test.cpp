@@ -17,20 +17,14 @@
 #include "frate/spectra.hpp"
 #include "input/deck_util.hpp"
 #include "support/command.hpp"
+#include "support/errors.hpp"
 
 namespace frate {
 namespace {
 
 constexpr double pi = 3.141592653589793;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using frate::testing::error_of;
 
 TEST(Spectra, ASampleRateIsAWholeNumberOfSteps) {
   const Input in = parse_input(test::example("fradx1.nml"), "fradx1.nml");  // DELTAT = .005

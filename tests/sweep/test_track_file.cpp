@@ -14,20 +14,14 @@
 
 #include "frate/errors.hpp"
 #include "frate/sweep.hpp"
+#include "support/errors.hpp"
 
 namespace frate {
 namespace {
 
 const std::string k_deck = std::string(FRATE_SOURCE_DIR) + "/examples/fradx1.nml";
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using frate::testing::error_of;
 
 struct TempDir {
   std::filesystem::path path =

@@ -13,18 +13,12 @@
 
 #include "frate/errors.hpp"
 #include "frate/track_geometry.hpp"
+#include "support/errors.hpp"
 
 namespace frate {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using frate::testing::error_of;
 
 std::string parse_error(const std::string& text) {
   return error_of([&] { parse_track_geometry(text, "t.csv"); });

@@ -18,20 +18,14 @@
 #include "frate/track_geometry.hpp"
 #include "input/deck_util.hpp"
 #include "rail/factory.hpp"
+#include "support/errors.hpp"
 
 namespace frate {
 namespace {
 
 constexpr double pi = 3.141592653589793;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using frate::testing::error_of;
 
 // a geometry of a smooth function per channel on a 1 ft grid
 TrackGeometry smooth_geometry(double length_ft) {

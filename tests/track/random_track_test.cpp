@@ -15,20 +15,14 @@
 #include "frate/dsp.hpp"
 #include "frate/errors.hpp"
 #include "frate/track_random.hpp"
+#include "support/errors.hpp"
 
 namespace frate {
 namespace {
 
 constexpr double pi = 3.141592653589793;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using frate::testing::error_of;
 
 // ∫ S dΩ over [a, b] (rad/ft), Simpson on a log grid
 double integral(int c, TrackQuantity q, double a, double b) {
