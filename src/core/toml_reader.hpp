@@ -8,7 +8,24 @@
 #include <string_view>
 
 #include <fmt/format.h>
+
+// toml++ 3.3 asserts in parse_key() that a table header starts with a key character, then
+// reports the very case it asserted away as an error ("[`set]": "expected bare key starting
+// character or string delimiter"; fuzz/fuzz_study.cpp found it). With asserts on that is an
+// abort, and under NDEBUG with clang the assertion becomes __builtin_assume, undefined
+// behaviour. So toml++'s assertions are off, and NDEBUG is lifted while it is read so that
+// they never turn into assumptions: the error is reported in every build. This header is the
+// only one that includes toml++, so every translation unit sees the same definitions.
+#define TOML_ASSERT(expr) static_cast<void>(0)
+#if defined(NDEBUG)
+#undef NDEBUG
+#define FRATE_TOML_NDEBUG
+#endif
 #include <toml++/toml.h>
+#if defined(FRATE_TOML_NDEBUG)
+#define NDEBUG
+#undef FRATE_TOML_NDEBUG
+#endif
 
 #include "core/ascii.hpp"
 #include "frate/errors.hpp"

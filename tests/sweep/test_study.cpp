@@ -247,4 +247,16 @@ TEST(StudyFile, ANonAsciiByteIsAnErrorAtItsLineAndColumn) {
   }
 }
 
+// toml++ 3.3 asserts on a table header that starts with another character and reports it
+// as an error after the assertion (fuzz_study found it): the error, in every build
+TEST(StudyFile, ATableHeaderThatIsNoKeyIsAnError) {
+  try {
+    (void)frate::parse_study("title = \"x\"\n[`set]\nSTOPTM = 12.0\n", "s.toml");
+    FAIL() << "expected an InputError";
+  } catch (const frate::InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "s.toml:2:2: Error while parsing key: expected bare key starting character or string delimiter, saw '`'");
+  }
+}
+
 }  // namespace
