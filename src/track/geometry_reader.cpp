@@ -492,15 +492,24 @@ TrackGeometry parse_track_geometry(std::string_view text, const std::string& fil
   return out;
 }
 
-TrackSummary scan_track_geometry(const std::string& path, const TrackReadOptions& opt) {
-  track::check_regular(path);
-  track::LineReader reader(path);
-  const auto next = [&](std::string_view& line, int& line_no, std::uint64_t& offset) {
+namespace {
+
+// the rows of a file for track::pass: each line with its number and byte offset
+auto lines_of(track::LineReader& reader) {
+  return [&reader](std::string_view& line, int& line_no, std::uint64_t& offset) {
     if (!reader.next(line)) return false;
     line_no = reader.line_no();
     offset = reader.line_offset();
     return true;
   };
+}
+
+}  // namespace
+
+TrackSummary scan_track_geometry(const std::string& path, const TrackReadOptions& opt) {
+  track::check_regular(path);
+  track::LineReader reader(path);
+  const auto next = lines_of(reader);
   return track::pass(path, opt, next, [](const track::Row&, int) {});
 }
 
@@ -514,12 +523,7 @@ TrackGeometry read_track_geometry(const std::string& path, const TrackReadOption
     throw IoError(fmt::format("track file '{}' is {} bytes, more than the limit of {} bytes", path, size, opt.max_bytes));
   track::LineReader reader(path);
   TrackGeometry g;
-  const auto next = [&](std::string_view& line, int& line_no, std::uint64_t& offset) {
-    if (!reader.next(line)) return false;
-    line_no = reader.line_no();
-    offset = reader.line_offset();
-    return true;
-  };
+  const auto next = lines_of(reader);
   const TrackSummary s = track::pass(path, opt, next, [&](const track::Row& r, int) { push(g, r); });
   TrackGeometry out = geometry_of(s);
   out.s_in = std::move(g.s_in);
