@@ -107,11 +107,13 @@ bench: build-all
 	$(BUILD)/frate_bench
 	bench/startup.sh $(BUILD)
 
-# a long campaign: FUZZ_S seconds per target (docs/reliability.md)
+# a long campaign: FUZZ_RUNS executions (-1: no limit) or FUZZ_S seconds per target,
+# whichever ends first (docs/reliability.md)
 FUZZ_S ?= 3600
+FUZZ_RUNS ?= -1
 fuzz: fuzz-build
 	for t in namelist study track run; do \
-	  ./$(FUZZ_BUILD)/fuzz_$$t -max_total_time=$(FUZZ_S) -rss_limit_mb=2048 -print_final_stats=1 \
+	  ./$(FUZZ_BUILD)/fuzz_$$t -runs=$(FUZZ_RUNS) -max_total_time=$(FUZZ_S) -rss_limit_mb=2048 -print_final_stats=1 \
 	    $(FUZZ_BUILD)/corpus_$$t || exit 1; \
 	done
 
