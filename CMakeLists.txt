@@ -89,15 +89,26 @@ set_source_files_properties(src/criteria/criteria_file.cpp PROPERTIES COMPILE_DE
 frate_library_settings(frate_lib)
 target_compile_options(frate_lib PRIVATE ${FRATE_WARNINGS})
 
-# pictures: PLplot lives only in this plugin, loaded by dlopen when a picture is written
+# pictures: PLplot lives only in the plugin frate_plplot.so, which the library loads by
+# dlopen when a picture is written, and in frate-pictures, the same drawing code as a
+# helper program for the statically linked command (src/output/picture_renderer.hpp)
 if(PLPLOT_FOUND)
-  add_library(frate_plplot MODULE src/plugins/plplot_pictures.cpp)
+  add_library(frate_plplot_objs OBJECT src/plugins/plplot_pictures.cpp)
+  set_target_properties(frate_plplot_objs PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
+  target_include_directories(frate_plplot_objs PRIVATE include src)
+  target_compile_options(frate_plplot_objs PRIVATE ${FRATE_WARNINGS})
+  target_link_libraries(frate_plplot_objs PRIVATE PkgConfig::PLPLOT fmt::fmt-header-only)
+  add_library(frate_plplot MODULE $<TARGET_OBJECTS:frate_plplot_objs>)
   set_target_properties(frate_plplot PROPERTIES PREFIX "" OUTPUT_NAME frate_plplot
-    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
-  target_include_directories(frate_plplot PRIVATE include src)
-  target_compile_options(frate_plplot PRIVATE ${FRATE_WARNINGS})
-  target_link_libraries(frate_plplot PRIVATE PkgConfig::PLPLOT fmt::fmt-header-only)
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_link_libraries(frate_plplot PRIVATE PkgConfig::PLPLOT)
   install(TARGETS frate_plplot LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/frate)
+  add_executable(frate_pictures src/plugins/pictures_helper.cpp $<TARGET_OBJECTS:frate_plplot_objs>)
+  set_target_properties(frate_pictures PROPERTIES OUTPUT_NAME frate-pictures RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_include_directories(frate_pictures PRIVATE include src)
+  target_compile_options(frate_pictures PRIVATE ${FRATE_WARNINGS})
+  target_link_libraries(frate_pictures PRIVATE PkgConfig::PLPLOT)
+  install(TARGETS frate_pictures RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/frate)
 endif()
 
 # the command: the library linked statically; no MPI, no PLplot (see frate_mpi)
@@ -107,17 +118,40 @@ target_compile_options(frate_app_objects PRIVATE ${FRATE_WARNINGS})
 target_link_libraries(frate_app_objects PRIVATE frate_lib fmt::fmt-header-only CLI11::CLI11)
 add_executable(frate $<TARGET_OBJECTS:frate_app_objects>)
 target_link_libraries(frate PRIVATE frate_lib fmt::fmt-header-only)
-# a fast start (README, "Start-up"): the C++ runtime linked in, so that a start maps libc
-# and libm only (the picture plugin, loaded later, brings its own libstdc++.so behind a C
-# interface), and a position-dependent executable, which has no relative relocations to
-# apply at start (the command then gets no address randomisation of its own code)
-option(FRATE_FAST_START "Link libstdc++/libgcc statically and without PIE into the frate command" ON)
+# a fast start (README, "Start-up"): the command linked statically, so that a start maps
+# no shared library and the dynamic loader has nothing to do; it then draws its pictures
+# through the helper frate-pictures (src/plugins/picture_process.cpp), since a static
+# program cannot load the plugin. Where glibc's archives are missing, or under the
+# sanitizers (which need their shared runtime), the C++ runtime alone is linked in and the
+# executable is position-dependent (no relative relocations to apply at start).
+option(FRATE_FAST_START "Link the frate command statically (or, failing that, its C++ runtime)" ON)
+set(FRATE_STATIC_COMMAND OFF)
 if(FRATE_FAST_START AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_link_options(frate PRIVATE -static-libstdc++ -static-libgcc -no-pie)
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT CMAKE_EXE_LINKER_FLAGS MATCHES "-fsanitize")
+    include(CheckCXXSourceCompiles)
+    set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+    check_cxx_source_compiles("#include <cmath>\n#include <string>\nint main(int c, char** v) { return static_cast<int>(std::sin(c) + std::string(v[0]).size()); }"
+      FRATE_STATIC_LINK_WORKS)
+    unset(CMAKE_REQUIRED_LINK_OPTIONS)
+    if(FRATE_STATIC_LINK_WORKS)
+      set(FRATE_STATIC_COMMAND ON)
+    endif()
+  endif()
+  if(FRATE_STATIC_COMMAND)
+    target_sources(frate PRIVATE src/plugins/picture_process.cpp)
+    target_include_directories(frate PRIVATE src)
+    target_compile_options(frate PRIVATE ${FRATE_WARNINGS})
+    target_link_options(frate PRIVATE -static -no-pie)
+  else()
+    target_link_options(frate PRIVATE -static-libstdc++ -static-libgcc -no-pie)
+  endif()
+endif()
+if(FRATE_STATIC_COMMAND)
+  message(STATUS "frate command: linked statically; pictures through frate-pictures")
 endif()
 set_target_properties(frate PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 if(TARGET frate_plplot)
-  add_dependencies(frate frate_plplot)
+  add_dependencies(frate frate_plplot frate_pictures)
 endif()
 # what plain `make` builds: the commands, the plugin and the Python module
 add_custom_target(frate_commands ALL)
@@ -151,7 +185,7 @@ if(FRATE_BUILD_TESTS)
   target_compile_definitions(frate_tests PRIVATE
     FRATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     FRATE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
-    FRATE_BINARY="$<TARGET_FILE:frate>")
+    FRATE_BINARY="$<TARGET_FILE:frate>" FRATE_COMMAND_STATIC=$<BOOL:${FRATE_STATIC_COMMAND}>)
   include(GoogleTest)
   gtest_discover_tests(frate_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   # the installed package: cmake --install into a temp prefix, examples/embed built against it

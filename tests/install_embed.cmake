@@ -55,7 +55,7 @@ if(NOT got STREQUAL want)
 endif()
 message(STATUS "installed frate: --criteria aar-chapter-xi read ${set_file}")
 
-# the installed command finds the installed picture plugin (bin/../LIBDIR/frate)
+# the installed command finds the installed picture helper or plugin (bin/../LIBDIR/frate)
 if(EXISTS ${BUILD}/frate_plplot.so)
   execute_process(COMMAND ${WORK}/prefix/bin/frate run ${SOURCE}/examples/fradx1.nml --out ${WORK}/run --quiet
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -64,7 +64,7 @@ if(EXISTS ${BUILD}/frate_plplot.so)
   if(NOT rc EQUAL 0 OR n EQUAL 0)
     message(FATAL_ERROR "the installed frate wrote no plots (rc ${rc}): ${out}${err}")
   endif()
-  message(STATUS "installed frate: ${n} PNG plots through the installed plugin")
+  message(STATUS "installed frate: ${n} PNG plots through the installed helper or plugin")
 endif()
 
 # the installed Python package imports and runs from the prefix alone

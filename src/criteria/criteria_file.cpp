@@ -1,7 +1,5 @@
 // The criteria file (TOML, docs/criteria.md) and the shipped sets.
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -14,6 +12,7 @@
 #include "frate/criteria.hpp"
 
 #if defined(FRATE_HAVE_TOML)
+#include "core/code_location.hpp"
 #include "core/toml_reader.hpp"
 #endif
 
@@ -233,17 +232,9 @@ namespace {
 // was built from, the install folder it was configured with
 std::vector<fs::path> criteria_candidates() {
   std::vector<fs::path> out;
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&criteria_dir), &info) && info.dli_fname && *info.dli_fname) {
-    std::error_code ec;
-    fs::path self = fs::canonical(fs::path(info.dli_fname), ec);
-    if (ec) self = fs::path(info.dli_fname);
-    fs::path dir = self.parent_path();
-    for (int up = 0; up <= 4 && !dir.empty(); ++up, dir = dir.parent_path()) {
-      out.push_back(dir / FRATE_CRITERIA_DATADIR / "frate" / "criteria");
-      if (std::string_view(FRATE_CRITERIA_DATADIR) != "share") out.push_back(dir / "share" / "frate" / "criteria");
-      if (dir == dir.root_path()) break;
-    }
+  for (const fs::path& dir : detail::folders_up_from(detail::code_file())) {
+    out.push_back(dir / FRATE_CRITERIA_DATADIR / "frate" / "criteria");
+    if (std::string_view(FRATE_CRITERIA_DATADIR) != "share") out.push_back(dir / "share" / "frate" / "criteria");
   }
   for (const char* d : {FRATE_CRITERIA_DIR, FRATE_CRITERIA_INSTALL_DIR})
     if (*d) out.emplace_back(d);

@@ -1,14 +1,25 @@
-// The fast start (issue 11): the frate command maps no MPI, PLplot or cairo
-// unless a picture is written; pictures come from the dlopen plugin; a plain
-// frate under mpirun refuses and names frate_mpi.
+// The fast start (issue 11): the frate command is linked statically (or, under
+// the sanitizers, maps the C runtime alone) and loads no MPI, PLplot or cairo;
+// its pictures come from the helper frate-pictures (static) or the dlopen
+// plugin, byte for byte as the library draws them; a helper that is missing,
+// is not one or dies is named; a plain frate under mpirun refuses and names
+// frate_mpi.
 
+#include <elf.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
+#include "frate/compat.hpp"
+#include "frate/input.hpp"
+#include "frate/model.hpp"
+#include "frate/output.hpp"
 #include "frate/pictures.hpp"
+#include "frate/run.hpp"
+#include "frate/run_options.hpp"
 #include "support/command.hpp"
 
 namespace fs = std::filesystem;
@@ -46,6 +57,106 @@ fs::path temp_dir(const std::string& name) {
   return d;
 }
 
+// whether the ELF file at `path` names a program interpreter (the dynamic loader)
+bool has_interpreter(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  Elf64_Ehdr eh{};
+  if (!f.read(reinterpret_cast<char*>(&eh), sizeof eh)) return true;
+  for (int i = 0; i < eh.e_phnum; ++i) {
+    Elf64_Phdr ph{};
+    f.seekg(static_cast<std::streamoff>(eh.e_phoff + static_cast<Elf64_Off>(i) * eh.e_phentsize));
+    if (!f.read(reinterpret_cast<char*>(&ph), sizeof ph)) return true;
+    if (ph.p_type == PT_INTERP) return true;
+  }
+  return false;
+}
+
+#if FRATE_COMMAND_STATIC
+
+TEST(Startup, TheCommandIsStaticAndLoadsNothing) {
+  EXPECT_FALSE(has_interpreter(FRATE_BINARY));
+  for (const std::string& args : {std::string("--version"), "run " + x1})
+    EXPECT_TRUE(loaded_libraries("", args).empty()) << args;
+}
+
+TEST(Startup, PlotsComeFromTheHelperAsTheLibraryDrawsThem) {
+  if (!frate::have_pictures()) GTEST_SKIP() << "no PLplot plugin: " << frate::pictures_unavailable_reason();
+  const fs::path out = temp_dir("plots");
+  // LD_DEBUG reaches the helper, a dynamic program: PLplot is loaded there, not in frate
+  const auto libs = loaded_libraries("", "run " + x1 + " --out " + out.string() + " --quiet");
+  EXPECT_TRUE(any_matches(libs, "plplot"));
+  EXPECT_FALSE(any_matches(libs, "frate_plplot.so"));
+  // the same pictures from the plugin in this process
+  const frate::Input input = frate::read_input(x1);
+  const frate::Model model = frate::build_model(input, frate::compat_profile(frate::Fidelity::documented, input.program));
+  const frate::Results results = frate::run(model, frate::run_options(input));
+  const fs::path here = temp_dir("plots_here");
+  const auto files = frate::write_group_pictures(input, frate::tabulate(model, results, frate::selected_channels(input)),
+                                                 here.string());
+  ASSERT_EQ(files.size(), 7u);
+  for (const auto& f : files)
+    for (const char* ext : {".png", ".svg"}) {
+      const std::string name = fs::path(f).filename().string() + ext;
+      const std::string drawn = frate::testing::slurp(out / "plots" / name);
+      EXPECT_FALSE(drawn.empty()) << name;
+      EXPECT_TRUE(drawn == frate::testing::slurp(here / name)) << name << " differs from the plugin's";
+    }
+  fs::remove_all(out);
+  fs::remove_all(here);
+}
+
+TEST(Startup, AMissingHelperIsNamedAndTheRunGoesOn) {
+  const fs::path out = temp_dir("nohelper");
+  const Outcome o = frate_with("FRATE_PICTURES_HELPER=/nonexistent/frate-pictures", "run " + x1 + " --out " + out.string());
+  EXPECT_EQ(o.status, 0) << o.output;
+  EXPECT_NE(o.output.find("frate: no plots/: FRATE_PICTURES_HELPER names /nonexistent/frate-pictures, which does "
+                          "not exist\n"),
+            std::string::npos)
+      << o.output;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "plots"));
+  fs::remove_all(out);
+}
+
+TEST(Startup, AProgramThatIsNoHelperIsNamed) {
+  // /bin/true ends without a word
+  const fs::path out = temp_dir("nothelper");
+  const Outcome o = frate_with("FRATE_PICTURES_HELPER=/bin/true", "run " + x1 + " --out " + out.string());
+  EXPECT_EQ(o.status, 0) << o.output;
+  EXPECT_NE(o.output.find("frate: no plots/: /bin/true did not answer as the frate picture helper (it exited with "
+                          "status 0)\n"),
+            std::string::npos)
+      << o.output;
+  EXPECT_FALSE(fs::exists(out / "plots"));
+  fs::remove_all(out);
+}
+
+TEST(Startup, AHelperThatDiesMidPictureIsNamedAndLeavesNoPicture) {
+  if (!frate::have_pictures()) GTEST_SKIP() << "no PLplot plugin: " << frate::pictures_unavailable_reason();
+  // the real helper, but no file it writes may grow (ulimit -f 0): it answers the
+  // greeting, then ends inside its first picture
+  const fs::path out = temp_dir("dying");
+  const fs::path script = fs::temp_directory_path() / "frate_startup_dying.sh";
+  {
+    std::ofstream s(script);
+    s << "#!/bin/sh\nulimit -f 0\nexec " << (fs::path(FRATE_BINARY).parent_path() / "frate-pictures").string()
+      << " \"$@\"\n";
+  }
+  fs::permissions(script, fs::perms::owner_all);
+  const Outcome o = frate_with("FRATE_PICTURES_HELPER=" + script.string(), "run " + x1 + " --out " + out.string());
+  EXPECT_EQ(o.status, 1) << o.output;
+  const std::string want = "frate: cannot write " + (out / "plots" / "plot_01_vertical_z_input_motion").string() +
+                           ".png: " + script.string() + " stopped answering (it ";
+  EXPECT_NE(o.output.find(want), std::string::npos) << o.output;
+  EXPECT_TRUE(fs::exists(out / "listing.txt"));
+  // no picture, whole or partial, and no temporary left behind
+  EXPECT_TRUE(fs::is_empty(out / "plots")) << o.output;
+  fs::remove_all(out);
+  fs::remove(script);
+}
+
+#else  // the command is dynamic (the sanitizers): the C runtime and the plugin
+
 TEST(Startup, VersionAndRunMapOnlyTheRuntime) {
   for (const std::string& args : {std::string("--version"), "run " + x1}) {
     const auto libs = loaded_libraries("", args);
@@ -79,6 +190,8 @@ TEST(Startup, AMissingPluginIsNamedAndTheRunGoesOn) {
   EXPECT_FALSE(fs::exists(out / "plots"));
   fs::remove_all(out);
 }
+
+#endif  // FRATE_COMMAND_STATIC
 
 TEST(Startup, PlainFrateUnderMpirunNamesFrateMpi) {
   const fs::path out = temp_dir("mpi");

@@ -1,0 +1,163 @@
+// The statically linked frate command's picture renderer (picture_renderer.hpp):
+// the helper program frate-pictures, found as the plugin is (or at
+// $FRATE_PICTURES_HELPER), started at the first picture with one end of a socket
+// as its descriptor 3, and asked for one picture at a time (picture_wire.hpp).
+// It ends when this process closes the socket, at exit. Linked into the command
+// only; its picture_renderer() stands in for the library's dlopen one.
+
+#include <fcntl.h>
+#include <poll.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "frate/pictures.hpp"
+#include "output/picture_renderer.hpp"
+#include "plugins/picture_wire.hpp"
+
+extern char** environ;
+
+namespace frate::detail {
+
+namespace {
+
+constexpr const char* k_helper_file = "frate-pictures";
+constexpr int k_greeting_timeout_ms = 20000;  // loading PLplot and cairo takes some 50 ms
+
+class HelperRenderer final : public PictureRenderer {
+ public:
+  HelperRenderer() {
+    const RendererFile file = find_renderer_file("FRATE_PICTURES_HELPER", k_helper_file);
+    if (file.path.empty()) {
+      error_ = file.error;
+      return;
+    }
+    path_ = file.path.string();
+    start();
+  }
+
+  ~HelperRenderer() override { stop(); }
+
+  HelperRenderer(const HelperRenderer&) = delete;
+  HelperRenderer& operator=(const HelperRenderer&) = delete;
+
+  std::string unavailable_reason() const override { return error_; }
+
+  std::string render(const PlotSpec& spec, const char* device, const std::string& file) override {
+    if (fd_ < 0) return error_.empty() ? path_ + " is not running" : error_;
+    std::int32_t status = 1;
+    std::string message;
+    if (!exchange(device, file, spec, -1, status, message)) {
+      stop();
+      error_ = fmt::format("{} stopped answering ({})", path_, how_it_ended_);
+      return error_;
+    }
+    return status == 0 ? std::string() : "PLplot: " + (message.empty() ? std::string("failed") : message);
+  }
+
+ private:
+  void start() {
+    int sv[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) {
+      error_ = fmt::format("cannot start {}: socketpair: {}", path_, std::strerror(errno));
+      return;
+    }
+    // the child's end onto descriptor 3, which posix_spawn's dup2 leaves open across exec
+    // (a dup2 onto itself would keep close-on-exec)
+    if (sv[1] == 3) {
+      const int moved = ::fcntl(sv[1], F_DUPFD_CLOEXEC, 4);
+      ::close(sv[1]);
+      sv[1] = moved;
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, sv[1], 3);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);  // PLplot's chatter
+    std::string arg0 = path_;
+    char arg1[] = "--socket-fd=3";
+    char* argv[] = {arg0.data(), arg1, nullptr};
+    const int rc = sv[1] < 0 ? errno : ::posix_spawn(&pid_, path_.c_str(), &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (sv[1] >= 0) ::close(sv[1]);
+    if (rc != 0) {
+      ::close(sv[0]);
+      pid_ = -1;
+      error_ = fmt::format("cannot start {}: {}", path_, std::strerror(rc));
+      return;
+    }
+    fd_ = sv[0];
+    std::int32_t status = 1;
+    std::string hello;
+    if (!exchange("", "", PlotSpec{}, k_greeting_timeout_ms, status, hello) || status != 0 ||
+        hello != k_helper_file) {
+      stop();
+      error_ = fmt::format("{} did not answer as the frate picture helper ({})", path_, how_it_ended_);
+    }
+  }
+
+  // one request and its reply; false when the helper is gone or silent past timeout_ms (-1: no limit)
+  bool exchange(const char* device, const std::string& file, const PlotSpec& spec, int timeout_ms,
+                std::int32_t& status, std::string& message) {
+    wire::Writer w;
+    w.put(wire::k_magic);
+    w.put(wire::k_interface);
+    w.put(std::string(device));
+    w.put(file);
+    w.put(spec);
+    if (!wire::send_all(fd_, w.bytes())) return false;
+    if (timeout_ms >= 0) {
+      pollfd p{fd_, POLLIN, 0};
+      int ready = 0;
+      while ((ready = ::poll(&p, 1, timeout_ms)) < 0 && errno == EINTR) {
+      }
+      if (ready == 0) {
+        ::kill(pid_, SIGKILL);
+        how_it_ended_ = fmt::format("silent for {} s, stopped", timeout_ms / 1000);
+        return false;
+      }
+    }
+    wire::Reader r(fd_);
+    return r.get(status) && r.get(message);
+  }
+
+  // closes the socket, which ends the helper, and reaps it
+  void stop() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    if (pid_ <= 0) return;
+    int raw = 0;
+    pid_t got = 0;
+    while ((got = ::waitpid(pid_, &raw, 0)) < 0 && errno == EINTR) {
+    }
+    if (how_it_ended_.empty() && got == pid_)
+      how_it_ended_ = WIFEXITED(raw)     ? fmt::format("it exited with status {}", WEXITSTATUS(raw))
+                      : WIFSIGNALED(raw) ? fmt::format("it was killed by signal {}", WTERMSIG(raw))
+                                         : "it ended";
+    pid_ = -1;
+  }
+
+  std::string path_;
+  std::string error_;  // why pictures cannot be drawn; empty while they can
+  std::string how_it_ended_;
+  pid_t pid_ = -1;
+  int fd_ = -1;
+};
+
+}  // namespace
+
+PictureRenderer& picture_renderer() {
+  static HelperRenderer r;  // thread-safe, once
+  return r;
+}
+
+}  // namespace frate::detail

@@ -1,0 +1,137 @@
+#pragma once
+// The conversation between the statically linked frate command
+// (picture_process.cpp) and its picture helper frate-pictures
+// (pictures_helper.cpp) over a socket: a request, then its reply, until the
+// command closes the socket. Both ends are built from one tree for one machine,
+// so numbers travel in native byte order.
+//
+//   request: u32 magic, i32 interface, string device, string file, plot
+//            (device "" is the greeting: nothing is drawn, the reply says hello)
+//   plot:    string title, string x_label, string y_label, i32 width_px,
+//            i32 height_px, u64 curves, then per curve: string label, u64 n,
+//            n f64 x, n f64 y
+//   reply:   i32 status (0 drawn, 1 not), string message
+//   string:  u64 length, then the bytes
+
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "frate/pictures.hpp"
+
+namespace frate::wire {
+
+inline constexpr std::uint32_t k_magic = 0x50545246;  // "FRTP"
+inline constexpr std::int32_t k_interface = 1;        // bumped whenever the layout above changes
+/// No string or curve of a picture comes near this; a larger count is a broken peer.
+inline constexpr std::uint64_t k_max_count = std::uint64_t{1} << 28;
+
+/// A message being put together, sent whole.
+class Writer {
+ public:
+  template <typename T>
+  void put(T v) {
+    static_assert(std::is_arithmetic_v<T>);
+    bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void put(const std::string& s) {
+    put<std::uint64_t>(s.size());
+    bytes_ += s;
+  }
+  void put(const std::vector<double>& v) {
+    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+  }
+  void put(const PlotSpec& p) {
+    put(p.title);
+    put(p.x_label);
+    put(p.y_label);
+    put<std::int32_t>(p.width_px);
+    put<std::int32_t>(p.height_px);
+    put<std::uint64_t>(p.curves.size());
+    for (const Curve& c : p.curves) {
+      const std::size_t n = std::min(c.x.size(), c.y.size());
+      put(c.label);
+      put<std::uint64_t>(n);
+      bytes_.append(reinterpret_cast<const char*>(c.x.data()), n * sizeof(double));
+      bytes_.append(reinterpret_cast<const char*>(c.y.data()), n * sizeof(double));
+    }
+  }
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+/// Sends `bytes` whole on the socket `fd`; false when the peer is gone (no SIGPIPE).
+inline bool send_all(int fd, const std::string& bytes) {
+  const char* p = bytes.data();
+  std::size_t n = bytes.size();
+  while (n > 0) {
+    const ssize_t sent = ::send(fd, p, n, MSG_NOSIGNAL);
+    if (sent < 0 && errno == EINTR) continue;
+    if (sent <= 0) return false;
+    p += sent;
+    n -= static_cast<std::size_t>(sent);
+  }
+  return true;
+}
+
+/// Reads a message from a file descriptor; every get() is false once the peer
+/// has closed, failed or sent something impossible.
+class Reader {
+ public:
+  explicit Reader(int fd) : fd_(fd) {}
+  template <typename T>
+  bool get(T& v) {
+    static_assert(std::is_arithmetic_v<T>);
+    return exact(&v, sizeof v);
+  }
+  bool get(std::string& s) {
+    std::uint64_t n = 0;
+    if (!get(n) || n > k_max_count) return false;
+    s.resize(n);
+    return exact(s.data(), n);
+  }
+  bool get(std::vector<double>& v, std::uint64_t n) {
+    v.resize(n);
+    return exact(v.data(), n * sizeof(double));
+  }
+  bool get(PlotSpec& p) {
+    std::uint64_t curves = 0;
+    std::int32_t w = 0, h = 0;
+    if (!get(p.title) || !get(p.x_label) || !get(p.y_label) || !get(w) || !get(h) || !get(curves) ||
+        curves > k_max_count)
+      return false;
+    p.width_px = w;
+    p.height_px = h;
+    p.curves.assign(curves, {});
+    for (Curve& c : p.curves) {
+      std::uint64_t n = 0;
+      if (!get(c.label) || !get(n) || n > k_max_count || !get(c.x, n) || !get(c.y, n)) return false;
+    }
+    return true;
+  }
+
+ private:
+  bool exact(void* to, std::size_t n) {
+    auto* p = static_cast<char*>(to);
+    while (n > 0) {
+      const ssize_t got = ::read(fd_, p, n);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) return false;
+      p += got;
+      n -= static_cast<std::size_t>(got);
+    }
+    return true;
+  }
+  int fd_;
+};
+
+}  // namespace frate::wire
