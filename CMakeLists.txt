@@ -127,7 +127,9 @@ target_link_libraries(frate PRIVATE frate_lib fmt::fmt-header-only)
 option(FRATE_FAST_START "Link the frate command statically (or, failing that, its C++ runtime)" ON)
 set(FRATE_STATIC_COMMAND OFF)
 if(FRATE_FAST_START AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT CMAKE_EXE_LINKER_FLAGS MATCHES "-fsanitize")
+  # every library the command links must have its archive (Debian's fftw3 and liquid-dsp do)
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT CMAKE_EXE_LINKER_FLAGS MATCHES "-fsanitize"
+     AND FRATE_FFTW3_ARCHIVE AND LIQUID_LIBRARY MATCHES "\\.a$")
     include(CheckCXXSourceCompiles)
     set(CMAKE_REQUIRED_LINK_OPTIONS -static)
     check_cxx_source_compiles("#include <cmath>\n#include <string>\nint main(int c, char** v) { return static_cast<int>(std::sin(c) + std::string(v[0]).size()); }"
