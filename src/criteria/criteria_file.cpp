@@ -11,8 +11,8 @@
 
 #include "frate/criteria.hpp"
 
-#if defined(FRATE_HAVE_TOML)
 #include "core/code_location.hpp"
+#if defined(FRATE_HAVE_TOML)
 #include "core/toml_reader.hpp"
 #endif
 

@@ -45,9 +45,6 @@ class Writer {
     put<std::uint64_t>(s.size());
     bytes_ += s;
   }
-  void put(const std::vector<double>& v) {
-    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
-  }
   void put(const PlotSpec& p) {
     put(p.title);
     put(p.x_label);

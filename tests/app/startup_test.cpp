@@ -71,6 +71,18 @@ bool has_interpreter(const std::string& path) {
   return false;
 }
 
+// a run whose pictures cannot be drawn (its renderer set by `env`): status 0, `said` on
+// standard error, and every output but plots/
+void run_without_plots(const std::string& name, const std::string& env, const std::string& said) {
+  const fs::path out = temp_dir(name);
+  const Outcome o = frate_with(env, "run " + x1 + " --out " + out.string());
+  EXPECT_EQ(o.status, 0) << o.output;
+  EXPECT_NE(o.output.find(said), std::string::npos) << o.output;
+  for (const char* f : {"listing.txt", "timehistory.csv", "summary.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_FALSE(fs::exists(out / "plots"));
+  fs::remove_all(out);
+}
+
 #if FRATE_COMMAND_STATIC
 
 TEST(Startup, TheCommandIsStaticAndLoadsNothing) {
@@ -106,29 +118,15 @@ TEST(Startup, PlotsComeFromTheHelperAsTheLibraryDrawsThem) {
 }
 
 TEST(Startup, AMissingHelperIsNamedAndTheRunGoesOn) {
-  const fs::path out = temp_dir("nohelper");
-  const Outcome o = frate_with("FRATE_PICTURES_HELPER=/nonexistent/frate-pictures", "run " + x1 + " --out " + out.string());
-  EXPECT_EQ(o.status, 0) << o.output;
-  EXPECT_NE(o.output.find("frate: no plots/: FRATE_PICTURES_HELPER names /nonexistent/frate-pictures, which does "
-                          "not exist\n"),
-            std::string::npos)
-      << o.output;
-  EXPECT_TRUE(fs::exists(out / "summary.json"));
-  EXPECT_FALSE(fs::exists(out / "plots"));
-  fs::remove_all(out);
+  run_without_plots("nohelper", "FRATE_PICTURES_HELPER=/nonexistent/frate-pictures",
+                    "frate: no plots/: FRATE_PICTURES_HELPER names /nonexistent/frate-pictures, which does not exist\n");
 }
 
 TEST(Startup, AProgramThatIsNoHelperIsNamed) {
   // /bin/true ends without a word
-  const fs::path out = temp_dir("nothelper");
-  const Outcome o = frate_with("FRATE_PICTURES_HELPER=/bin/true", "run " + x1 + " --out " + out.string());
-  EXPECT_EQ(o.status, 0) << o.output;
-  EXPECT_NE(o.output.find("frate: no plots/: /bin/true did not answer as the frate picture helper (it exited with "
-                          "status 0)\n"),
-            std::string::npos)
-      << o.output;
-  EXPECT_FALSE(fs::exists(out / "plots"));
-  fs::remove_all(out);
+  run_without_plots("nothelper", "FRATE_PICTURES_HELPER=/bin/true",
+                    "frate: no plots/: /bin/true did not answer as the frate picture helper (it exited with status "
+                    "0)\n");
 }
 
 TEST(Startup, AHelperThatDiesMidPictureIsNamedAndLeavesNoPicture) {
@@ -179,16 +177,8 @@ TEST(Startup, PlotsLoadThePlugin) {
 }
 
 TEST(Startup, AMissingPluginIsNamedAndTheRunGoesOn) {
-  const fs::path out = temp_dir("noplugin");
-  const Outcome o = frate_with("FRATE_PLPLOT_PLUGIN=/nonexistent/frate_plplot.so", "run " + x1 + " --out " + out.string());
-  EXPECT_EQ(o.status, 0) << o.output;
-  EXPECT_NE(o.output.find("frate: no plots/: FRATE_PLPLOT_PLUGIN names /nonexistent/frate_plplot.so, which does "
-                          "not exist"),
-            std::string::npos)
-      << o.output;
-  EXPECT_TRUE(fs::exists(out / "timehistory.csv"));
-  EXPECT_FALSE(fs::exists(out / "plots"));
-  fs::remove_all(out);
+  run_without_plots("noplugin", "FRATE_PLPLOT_PLUGIN=/nonexistent/frate_plplot.so",
+                    "frate: no plots/: FRATE_PLPLOT_PLUGIN names /nonexistent/frate_plplot.so, which does not exist\n");
 }
 
 #endif  // FRATE_COMMAND_STATIC
