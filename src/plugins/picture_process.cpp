@@ -15,7 +15,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
-#include <filesystem>
+#include <mutex>
 #include <string>
 
 #include <fmt/format.h>
@@ -50,9 +50,13 @@ class HelperRenderer final : public PictureRenderer {
   HelperRenderer(const HelperRenderer&) = delete;
   HelperRenderer& operator=(const HelperRenderer&) = delete;
 
-  std::string unavailable_reason() const override { return error_; }
+  std::string unavailable_reason() const override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return error_;
+  }
 
   std::string render(const PlotSpec& spec, const char* device, const std::string& file) override {
+    const std::lock_guard<std::mutex> lock(mutex_);  // a helper that dies changes error_
     if (fd_ < 0) return error_.empty() ? path_ + " is not running" : error_;
     std::int32_t status = 1;
     std::string message;
@@ -146,6 +150,7 @@ class HelperRenderer final : public PictureRenderer {
     pid_ = -1;
   }
 
+  mutable std::mutex mutex_;
   std::string path_;
   std::string error_;  // why pictures cannot be drawn; empty while they can
   std::string how_it_ended_;
