@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <initializer_list>
 #include <vector>
@@ -260,7 +261,7 @@ std::string fortran_e(double v, int digits) {
   digits = std::clamp(digits, 1, 15);
   // round the 15-digit decimal form half up, as the deck's decimal text would
   // round (.566905E-1 -> .56691E-01, not the binary .56690E-01)
-  const std::string s = fmt::format("{:.14e}", std::fabs(v));
+  const std::string s = fmt::format(FMT_COMPILE("{:.14e}"), std::fabs(v));
   const std::size_t epos = s.find('e');
   std::string all;
   for (std::size_t i = 0; i < epos; ++i) {

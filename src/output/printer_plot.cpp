@@ -6,6 +6,7 @@
 #include <cmath>
 #include <ostream>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "frate/channels.hpp"
@@ -16,7 +17,7 @@ namespace frate {
 
 std::string fortran_f(double v, int decimals) {
   if (v == 0.0) return "0.";
-  std::string s = fmt::format("{:.{}f}", v, decimals);
+  std::string s = fmt::format(FMT_COMPILE("{:.{}f}"), v, decimals);
   if (s.rfind("0.", 0) == 0) s.erase(0, 1);
   else if (s.rfind("-0.", 0) == 0) s.erase(1, 1);
   return s;

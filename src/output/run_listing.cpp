@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include "frate/listing.hpp"
@@ -17,7 +19,7 @@ namespace {
 /// 1PE11.4 as the DEBUG listing prints it: "-2.5000E-01"; zero as "0.".
 std::string e_1p(double v) {
   if (v == 0.0) return "0.";
-  return fmt::format("{:.4E}", v);
+  return fmt::format(FMT_COMPILE("{:.4E}"), v);
 }
 
 /// 0PE12.5 as the mode shape prints it: ".18965E-02", "-.77438E-03"; zero as "0.".
@@ -110,8 +112,8 @@ void debug_block(std::string& out, const Model& m, const FrameView& f) {
   out += "I     F(I) (LBS)     ACCELERATION          VELOCITY              DISPLACEMENT\n";
   out += "                     (GS OR RAD/SEC.SQ)    (IN/SEC OR RAD/SEC)   (IN OR RAD)\n";
   auto row = [&](int i, double force, int dof) {
-    out += fmt::format("{:<6}{:<15}{:<22}{:<22}{}\n", i, e_1p(force), e_1p(acc(dof)),
-                       e_1p(f.y[Model::vel(dof)]), e_1p(f.y[Model::disp(dof)]));
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{:<6}{:<15}{:<22}{:<22}{}\n"), i, e_1p(force),
+                   e_1p(acc(dof)), e_1p(f.y[Model::vel(dof)]), e_1p(f.y[Model::disp(dof)]));
   };
   for (int i = 0; i < m.n_springs; ++i) row(i + 1, f.force[i], i);  // F(I) beside DOF I
   out += "\n";
@@ -119,8 +121,8 @@ void debug_block(std::string& out, const Model& m, const FrameView& f) {
   out += "\nMODE  ETADD          ETAD           ETA\n";
   for (int md = 0; md < std::max(1, m.n_modes); ++md) {
     const int e = m.dof.eta + md;
-    out += fmt::format("{:<6}{:<15}{:<15}{}\n", md + 1, e_1p(f.ydot[Model::vel(e)]), e_1p(f.y[Model::vel(e)]),
-                       e_1p(f.y[Model::disp(e)]));
+    fmt::format_to(std::back_inserter(out), FMT_COMPILE("{:<6}{:<15}{:<15}{}\n"), md + 1,
+                   e_1p(f.ydot[Model::vel(e)]), e_1p(f.y[Model::vel(e)]), e_1p(f.y[Model::disp(e)]));
   }
   out += "\n";
 }
