@@ -129,7 +129,9 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
   frate::Input input = frate::read_input(c.deck, frate::cli::program_option(c.program));
   apply_track_options(input, track);
   const frate::CompatProfile profile = frate::compat_profile(fid, input.program);
-  const std::string head = listing_head(input, fid);
+  // `run --quiet` without --out shows nothing but its exit status: no listing is formatted
+  const bool listing_wanted = !out_dir.empty() || !quiet;
+  const std::string head = listing_wanted ? listing_head(input, fid) : std::string();
   const fs::path out(out_dir);
   const auto criteria_set = load_criteria_option(crit);  // a bad criteria file stops before the run
 
@@ -205,8 +207,10 @@ int cmd_run(const Common& c, const std::string& out_dir, bool quiet, bool force,
   }
 
   const auto channels = frate::selected_channels(input);
-  const frate::TimeHistory th = streamer ? streamer->statistics() : frate::tabulate(*model, results, channels);
-  const std::string run_part = frate::run_listing(*model, results);
+  const frate::TimeHistory th = streamer                                   ? streamer->statistics()
+                                : listing_wanted || results.interrupted ? frate::tabulate(*model, results, channels)
+                                                                         : frate::TimeHistory{};
+  const std::string run_part = listing_wanted ? frate::run_listing(*model, results) : std::string();
   std::string criteria_part;
   int criteria_failures = 0;
   if (evaluator && !results.failure) {

@@ -4,6 +4,7 @@
 #   empty            int main() {} with the project's flags
 #   frate --version  the command's fixed cost (dynamic loading, static init)
 #   frate run        the FRATX1 example, listing to /dev/null
+#   frate run --quiet the same run, no listing formatted: deck, model, statics, integration
 # Uses hyperfine when installed, else a loop timed with date +%s%N.
 # usage: bench/startup.sh [BUILD_DIR]   (default build; needs build/frate)
 set -eu
@@ -25,6 +26,7 @@ if command -v hyperfine >/dev/null 2>&1; then
     -n empty "$WORK/empty" \
     -n "frate --version" "$FRATE --version" \
     -n "frate run fradx1" "$FRATE run $DECK" \
+    -n "frate run --quiet fradx1" "$FRATE run --quiet $DECK" \
     --export-markdown "$WORK/startup.md" --output=null
   cat "$WORK/startup.md"
 else
@@ -39,16 +41,18 @@ else
   e=$(time_ms "$WORK/empty")
   v=$(time_ms "$FRATE" --version)
   r=$(time_ms "$FRATE" run "$DECK")
+  q=$(time_ms "$FRATE" run --quiet "$DECK")
   printf '| program | mean, ms | ratio to empty |\n|---|---|---|\n'
   printf '| empty | %s | 1 |\n| frate --version | %s | %s |\n| frate run fradx1 | %s | %s |\n' \
     "$e" "$v" "$(echo "scale=2; $v / $e" | bc)" "$r" "$(echo "scale=2; $r / $e" | bc)"
+  printf '| frate run --quiet fradx1 | %s | %s |\n' "$q" "$(echo "scale=2; $q / $e" | bc)"
 fi
 
 # CPU time and page faults, steadier than wall time on a shared machine (perf, when allowed)
 if command -v perf >/dev/null 2>&1 && perf stat -e task-clock true >/dev/null 2>&1; then
   echo
   echo "perf stat -r 40 (CPU time, page faults):"
-  for cmd in "$WORK/empty" "$FRATE --version" "$FRATE run $DECK"; do
+  for cmd in "$WORK/empty" "$FRATE --version" "$FRATE run $DECK" "$FRATE run --quiet $DECK"; do
     # shellcheck disable=SC2086
     perf stat -r 40 -e task-clock,page-faults $cmd 2>&1 >/dev/null |
       awk -v c="$cmd" '/task-clock/ {t=$1} /page-faults/ {f=$1} END {printf "  %-45s %6.2f ms CPU  %4d page faults\n", c, t, f}'

@@ -120,6 +120,10 @@ TEST(Cli, BlowUpExitsThreeNamesTimeAndDofAndKeepsTheListing) {
   const std::string listing = slurp(d / "out" / "listing.txt");
   EXPECT_EQ(listing.rfind("INPUT PARAMETERS FOR FRATX1", 0), 0u);
   EXPECT_NE(slurp(d / "out" / "summary.json").find("\"failure\": {"), std::string::npos);
+  // --quiet without --out formats no listing, and still fails as loudly
+  const Outcome q = frate("run --quiet " + deck.string());
+  EXPECT_EQ(q.status, 3) << q.output;
+  EXPECT_EQ(q.output.rfind("frate: the run blew up at t = ", 0), 0u) << q.output;
 }
 
 }  // namespace
