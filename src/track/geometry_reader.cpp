@@ -466,15 +466,23 @@ TrackGeometry geometry_of(const TrackSummary& s) {
   return g;
 }
 
-void push(TrackGeometry& g, const track::Row& r) {
-  g.s_in.push_back(r.s_in);
-  for (std::size_t c = 0; c < 4; ++c) g.columns[c].push_back(r.v[c]);
+// the whole file in memory: track::pass over `next`, every row kept
+template <class Next>
+TrackGeometry collect(const std::string& file, const TrackReadOptions& opt, Next&& next) {
+  TrackGeometry rows;
+  const TrackSummary s = track::pass(file, opt, next, [&](const track::Row& r, int) {
+    rows.s_in.push_back(r.s_in);
+    for (std::size_t c = 0; c < 4; ++c) rows.columns[c].push_back(r.v[c]);
+  });
+  TrackGeometry out = geometry_of(s);
+  out.s_in = std::move(rows.s_in);
+  out.columns = std::move(rows.columns);
+  return out;
 }
 
 }  // namespace
 
 TrackGeometry parse_track_geometry(std::string_view text, const std::string& file, const TrackReadOptions& opt) {
-  TrackGeometry g;
   std::size_t pos = 0;
   const auto next = [&](std::string_view& line, int& line_no, std::uint64_t& offset) {
     if (pos >= text.size()) return false;
@@ -485,11 +493,7 @@ TrackGeometry parse_track_geometry(std::string_view text, const std::string& fil
     ++line_no;
     return true;
   };
-  const TrackSummary s = track::pass(file, opt, next, [&](const track::Row& r, int) { push(g, r); });
-  TrackGeometry out = geometry_of(s);
-  out.s_in = std::move(g.s_in);
-  out.columns = std::move(g.columns);
-  return out;
+  return collect(file, opt, next);
 }
 
 namespace {
@@ -522,13 +526,7 @@ TrackGeometry read_track_geometry(const std::string& path, const TrackReadOption
   if (size > opt.max_bytes)
     throw IoError(fmt::format("track file '{}' is {} bytes, more than the limit of {} bytes", path, size, opt.max_bytes));
   track::LineReader reader(path);
-  TrackGeometry g;
-  const auto next = lines_of(reader);
-  const TrackSummary s = track::pass(path, opt, next, [&](const track::Row& r, int) { push(g, r); });
-  TrackGeometry out = geometry_of(s);
-  out.s_in = std::move(g.s_in);
-  out.columns = std::move(g.columns);
-  return out;
+  return collect(path, opt, lines_of(reader));
 }
 
 TrackSummary summarize(const TrackGeometry& g) {
