@@ -15,6 +15,7 @@
 #include "frate/model.hpp"
 #include "frate/run_criteria.hpp"
 #include "frate/sweep.hpp"
+#include "support/study.hpp"
 #include "frate/vehicle_registry.hpp"
 #include "support/command.hpp"
 
@@ -27,14 +28,7 @@ namespace fs = std::filesystem;
 
 const std::string k_deck = std::string(FRATE_SOURCE_DIR) + "/examples/fradx1.nml";
 
-std::string message_of(const std::string& text) {
-  try {
-    (void)parse_study(text, "s.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using frate::testing::study_error;
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p);
@@ -113,24 +107,24 @@ TEST(MonteCarloLaws, ClopperPearsonAgreesWithScipyBetaQuantiles) {
 
 TEST(MonteCarloDesign, StudyFileErrorsNameTheKey) {
   const std::string metric = "[[metric]]\nkind = \"separations\"\n";
-  EXPECT_EQ(message_of("design = \"monte_carlo\"\nsamples = 5\n[variables]\nX = { normal = [1, 2], truncate = [3, 2] }\n" +
+  EXPECT_EQ(study_error("design = \"monte_carlo\"\nsamples = 5\n[variables]\nX = { normal = [1, 2], truncate = [3, 2] }\n" +
                        metric),
             "s.toml:4:35: group variables, variable X: truncate needs low < high");
-  EXPECT_EQ(message_of("design = \"monte_carlo\"\nsamples = 5\n[variables]\nX = { gamma = [1, 2] }\n" + metric),
+  EXPECT_EQ(study_error("design = \"monte_carlo\"\nsamples = 5\n[variables]\nX = { gamma = [1, 2] }\n" + metric),
             "s.toml:4:7: group variables, variable X: unknown distribution \"gamma\" (uniform, normal, lognormal, "
             "triangular)");
-  EXPECT_EQ(message_of("design = \"monte_carlo\"\nsamples = 5\n[variables]\nX = { triangular = [1, 2] }\n" + metric),
+  EXPECT_EQ(study_error("design = \"monte_carlo\"\nsamples = 5\n[variables]\nX = { triangular = [1, 2] }\n" + metric),
             "s.toml:4:20: group variables, variable X: triangular takes three numbers");
-  EXPECT_EQ(message_of("until = { half_width = 0.01 }\n" + metric),
+  EXPECT_EQ(study_error("until = { half_width = 0.01 }\n" + metric),
             "s.toml:1:9: variable until: a stopping rule needs design = \"monte_carlo\"");
-  EXPECT_EQ(message_of("design = \"monte_carlo\"\nsamples = 5\nuntil = { width = 0.01 }\n" + metric),
+  EXPECT_EQ(study_error("design = \"monte_carlo\"\nsamples = 5\nuntil = { width = 0.01 }\n" + metric),
             "s.toml:3:11: group until, variable width: unknown key (half_width, batch)");
-  EXPECT_EQ(message_of("design = \"monte_carlo\"\nsamples = 5\n[track]\nspeed_mph = 40\nrandom = { class = 7, length_ft = 100 }\n" +
+  EXPECT_EQ(study_error("design = \"monte_carlo\"\nsamples = 5\n[track]\nspeed_mph = 40\nrandom = { class = 7, length_ft = 100 }\n" +
                        metric),
             "s.toml:5:20: group track, variable random.class: expected an FRA track class 1..6");
-  EXPECT_EQ(message_of("[track]\nspeed_mph = 40\nrandom = { class = 4, length_ft = 100 }\n" + metric),
+  EXPECT_EQ(study_error("[track]\nspeed_mph = 40\nrandom = { class = 4, length_ft = 100 }\n" + metric),
             "s.toml: group track, variable random: a random track per case needs design = \"monte_carlo\"");
-  EXPECT_EQ(message_of("design = \"continuation\"\n[variables]\nFFSB = [1, 2]\n" + metric),
+  EXPECT_EQ(study_error("design = \"continuation\"\n[variables]\nFFSB = [1, 2]\n" + metric),
             "s.toml: group variables, variable FFSB: a continuation design varies speed_mph alone, on jointed track "
             "(no track file)");
 }

@@ -9,19 +9,13 @@
 
 #include "frate/errors.hpp"
 #include "frate/sweep.hpp"
+#include "support/study.hpp"
 
 namespace frate {
 namespace {
 
 
-std::string message_of(const std::string& text) {
-  try {
-    (void)parse_study(text, "s.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using frate::testing::study_error;
 
 const char* k_metric = "[[metric]]\nkind = \"separations\"\n";
 
@@ -56,11 +50,11 @@ TEST(SweepLazyCases, ATenMillionCaseGridCostsNothingUpFront) {
 }
 
 TEST(SweepStudyChecks, NonFiniteNumbersAndBooleansForNumbersAreRefused) {
-  EXPECT_EQ(message_of("[variables]\nFFSB = [1, inf]\n" + std::string(k_metric)),
+  EXPECT_EQ(study_error("[variables]\nFFSB = [1, inf]\n" + std::string(k_metric)),
             "s.toml:2:12: group variables, variable FFSB: expected a finite number, got inf");
-  EXPECT_EQ(message_of("[set]\nSTOPTM = nan\n" + std::string(k_metric)),
+  EXPECT_EQ(study_error("[set]\nSTOPTM = nan\n" + std::string(k_metric)),
             "s.toml:2:10: group set, variable STOPTM: expected a finite number, got nan");
-  EXPECT_EQ(message_of("[track]\nspeed_mph = true\n" + std::string(k_metric)),
+  EXPECT_EQ(study_error("[track]\nspeed_mph = true\n" + std::string(k_metric)),
             "s.toml:2:13: group track, variable speed_mph: expected a number, got a boolean (true / false)");
   // [set] STOPTM = true parses (the study file knows no types) but is marked a boolean
   const Study s = parse_study("[set]\nSTOPTM = true\nDEBUG = false\n" + std::string(k_metric), "s.toml");

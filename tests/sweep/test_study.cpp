@@ -8,18 +8,12 @@
 
 #include "frate/errors.hpp"
 #include "frate/sweep.hpp"
+#include "support/study.hpp"
 
 namespace frate {
 namespace {
 
-std::string message_of(const std::string& text) {
-  try {
-    (void)parse_study(text, "s.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using frate::testing::study_error;
 
 TEST(SweepRange, InclusiveAndExact) {
   const auto v = parse_range("8:30:0.5");
@@ -205,21 +199,21 @@ kind = "separations"
 }
 
 TEST(SweepStudy, ErrorsNameFileLineAndKey) {
-  EXPECT_EQ(message_of("design = \"latin\"\n"),
+  EXPECT_EQ(study_error("design = \"latin\"\n"),
             "s.toml:1:10: variable design: \"latin\": expected grid, zip, random, monte_carlo or continuation");
-  EXPECT_NE(message_of("[variables]\nFFSB = \"1:2:0\"\n[[metric]]\nkind=\"separations\"\n").find("s.toml:2:8: group variables, variable FFSB: range"),
+  EXPECT_NE(study_error("[variables]\nFFSB = \"1:2:0\"\n[[metric]]\nkind=\"separations\"\n").find("s.toml:2:8: group variables, variable FFSB: range"),
             std::string::npos);
-  EXPECT_NE(message_of("[[metric]]\nchannel = \"3.4\"\nstat = \"median\"\n").find("unknown statistic \"median\""),
+  EXPECT_NE(study_error("[[metric]]\nchannel = \"3.4\"\nstat = \"median\"\n").find("unknown statistic \"median\""),
             std::string::npos);
-  EXPECT_NE(message_of("[variables]\nFFSB = [1]\n").find("records no metric"), std::string::npos);
-  EXPECT_NE(message_of("speed = 3\n").find("unknown key"), std::string::npos);
-  EXPECT_NE(message_of("[variables]\nFFSB = { uniform = [1, 2] }\n[[metric]]\nkind=\"separations\"\n")
+  EXPECT_NE(study_error("[variables]\nFFSB = [1]\n").find("records no metric"), std::string::npos);
+  EXPECT_NE(study_error("speed = 3\n").find("unknown key"), std::string::npos);
+  EXPECT_NE(study_error("[variables]\nFFSB = { uniform = [1, 2] }\n[[metric]]\nkind=\"separations\"\n")
                 .find("needs design = \"random\""),
             std::string::npos);
-  EXPECT_NE(message_of("[track]\njoints = \"square\"\n[[metric]]\nkind=\"separations\"\n").find("speed_mph"),
+  EXPECT_NE(study_error("[track]\njoints = \"square\"\n[[metric]]\nkind=\"separations\"\n").find("speed_mph"),
             std::string::npos);
-  EXPECT_NE(message_of("x = = 1\n").find("s.toml:1:"), std::string::npos);  // toml++ syntax error
-  EXPECT_NE(message_of("[set]\nFFSB = 1\n[variables]\nFFSB = [1]\n[[metric]]\nkind=\"separations\"\n")
+  EXPECT_NE(study_error("x = = 1\n").find("s.toml:1:"), std::string::npos);  // toml++ syntax error
+  EXPECT_NE(study_error("[set]\nFFSB = 1\n[variables]\nFFSB = [1]\n[[metric]]\nkind=\"separations\"\n")
                 .find("both set and varied"),
             std::string::npos);
 }
