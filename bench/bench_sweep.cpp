@@ -191,4 +191,17 @@ void BM_SweepCriteriaSets(benchmark::State& state) {
 }
 BENCHMARK(BM_SweepCriteriaSets)->Unit(benchmark::kMillisecond)->Iterations(32);
 
+// one of the three studies alone (sets:0, 1 or 3), for a profiler's counts of each:
+//   valgrind --tool=callgrind frate_bench --benchmark_filter=SweepCriteriaSetsAlone/sets:3
+void BM_SweepCriteriaSetsAlone(benchmark::State& state) {
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  const frate::Study study = criteria_study(static_cast<int>(state.range(0)));
+  const auto cases = frate::expand_cases(study);
+  const frate::CaseRunner run = frate::make_case_runner(bench_deck(), study);
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(run(cases[k++ % cases.size()]).data());
+}
+BENCHMARK(BM_SweepCriteriaSetsAlone)->ArgName("sets")->Arg(0)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(8);
+
 }  // namespace

@@ -180,6 +180,8 @@ std::vector<Quantity> quantities(const Model& m);
 /// one instance ("wheel_load_ratio.B_left"), or any output channel ("channel:6.3" or a
 /// channel key). Empty when none matches.
 std::vector<Quantity> resolve_quantity(const Model& m, std::string_view name);
+/// The same from `all`, quantities(m) made once for several names.
+std::vector<Quantity> resolve_quantity(const Model& m, std::string_view name, std::span<const Quantity> all);
 
 /// The family names, in order, for messages and docs.
 std::vector<std::string> quantity_families();

@@ -46,6 +46,7 @@ void CriteriaEvaluator::init(double dt_s, double speed_ft_per_s) {
   const double fs = 1.0 / dt_;
 
   std::vector<FilterSpec> specs;  // of filters_
+  const std::vector<Quantity> all = quantities(model_);  // made once, for every criterion
   for (std::size_t ci = 0; ci < set_.criteria.size(); ++ci) {
     const Criterion& c = set_.criteria[ci];
     // what the step can carry and what the window needs, located at the criterion;
@@ -72,7 +73,7 @@ void CriteriaEvaluator::init(double dt_s, double speed_ft_per_s) {
                                    "jointed-track inputs)", c.window.distance_ft));
 
     Slot slot{ci, filter, {}};
-    std::vector<Quantity> qs = resolve_quantity(model_, c.quantity);
+    std::vector<Quantity> qs = resolve_quantity(model_, c.quantity, all);
     if (qs.empty()) {
       missing_.push_back(fmt::format("{} does not give \"{}\"", program_name(model_.program), c.quantity));
     } else {
@@ -138,6 +139,14 @@ CriteriaReport CriteriaEvaluator::finish() {
 
   // each distinct signal through each filter once, whichever criteria (and sets) use it
   const std::vector<std::vector<std::size_t>> filtered_at = filter_signals();
+  struct WindowPass {
+    std::size_t signal;  // in filtered_
+    Stat stat;
+    double time_s, distance_ft;
+    std::vector<double> values;
+    Worst worst;
+  };
+  std::vector<WindowPass> windowed;
 
   for (const Slot& slot : slots_) {
     const Criterion& c = set_.criteria[slot.criterion];
@@ -177,11 +186,24 @@ CriteriaReport CriteriaEvaluator::finish() {
     }
     bool first = true;
     const std::vector<double>* worst_y = nullptr;
+    std::size_t worst_pass = 0;  // in windowed
     for (std::size_t k : slot.signals) {
-      const std::vector<double>& y = filtered_[filtered_at[slot.filter][k]];
+      const std::size_t yk = filtered_at[slot.filter][k];
+      const std::vector<double>& y = filtered_[yk];
       const std::span<const double> judged = std::span<const double>(y).subspan(i0);
-      std::vector<double> values = ramp ? window_values(judged, c.stat, lengths) : window_values(judged, c.stat, w);
-      Worst worst = worst_of(values, c.stat);
+      // the windows of a filtered signal once for each statistic and window, whichever
+      // criteria judge them (a lumped truck side's wheel and side load ratios)
+      auto pass = std::find_if(windowed.begin(), windowed.end(), [&](const WindowPass& p) {
+        return p.signal == yk && p.stat == c.stat && p.time_s == c.window.time_s &&
+               p.distance_ft == c.window.distance_ft;
+      });
+      if (pass == windowed.end()) {
+        std::vector<double> values = ramp ? window_values(judged, c.stat, lengths) : window_values(judged, c.stat, w);
+        const Worst worst = worst_of(values, c.stat);
+        windowed.push_back({yk, c.stat, c.window.time_s, c.window.distance_ft, std::move(values), worst});
+        pass = windowed.end() - 1;
+      }
+      Worst worst = pass->worst;
       const std::size_t w_at = !ramp                                  ? w
                                : worst.start < lengths.size() && lengths[worst.start] <= judged.size() - worst.start
                                    ? lengths[worst.start]
@@ -198,10 +220,11 @@ CriteriaReport CriteriaEvaluator::finish() {
         out.window_start = worst.start;
         out.window_samples = w_at;
         worst_y = &y;
-        out.statistic = std::move(values);
+        worst_pass = static_cast<std::size_t>(pass - windowed.begin());
         out.judged_from = i0;
       }
     }
+    out.statistic = windowed[worst_pass].values;
     out.distance_ft = speed_ > 0.0 ? out.t_s * (speed_ + 0.5 * accel_ * out.t_s) : 0.0;
     out.margin = (c.compare == Compare::ge || c.compare == Compare::gt) ? out.worst - c.limit : c.limit - out.worst;
     out.margin_fraction = c.limit != 0.0 ? out.margin / std::fabs(c.limit) : std::numeric_limits<double>::quiet_NaN();

@@ -155,7 +155,7 @@ using Lanes = double __attribute__((vector_size(k_lanes * sizeof(double))));
 // The sections' recurrences and the lanes do not wait on one another, so the processor
 // overlaps them; each is the multiply and add chain of pass(), operation for operation.
 template <std::size_t S, bool Backward>
-void pass_lanes(const std::array<double, 5>* sos, double* x, std::size_t m) {
+[[gnu::always_inline]] inline void pass_lanes(const std::array<double, 5>* sos, double* x, std::size_t m) {
   double b0[S], b1[S], b2[S], a1[S], a2[S];
   for (std::size_t s = 0; s < S; ++s) b0[s] = sos[s][0], b1[s] = sos[s][1], b2[s] = sos[s][2], a1[s] = sos[s][3], a2[s] = sos[s][4];
   auto at = [&](std::size_t i) { return x + k_lanes * (Backward ? m - 1 - i : i); };
@@ -183,16 +183,39 @@ void pass_lanes(const std::array<double, 5>* sos, double* x, std::size_t m) {
 }
 
 template <std::size_t S>
-void filtfilt_lanes(const std::array<double, 5>* sos, double* x, std::size_t m) {
+[[gnu::always_inline]] inline void filtfilt_lanes(const std::array<double, 5>* sos, double* x, std::size_t m) {
   pass_lanes<S, false>(sos, x, m);
   pass_lanes<S, true>(sos, x, m);
 }
 
 template <std::size_t... S>
-void filtfilt_lanes(std::size_t sections, const std::array<double, 5>* sos, double* x, std::size_t m,
-                    std::index_sequence<S...>) {
+[[gnu::always_inline]] inline void filtfilt_lanes(std::size_t sections, const std::array<double, 5>* sos, double* x,
+                                                  std::size_t m, std::index_sequence<S...>) {
   ((sections == S + 1 ? filtfilt_lanes<S + 1>(sos, x, m) : void()), ...);
 }
+
+// the same code compiled twice: for any x86-64 (SSE2, a Lanes operation in two instructions)
+// and, where the processor has it, for AVX2 (in one). AVX2 without FMA: each operation is still
+// the one double multiply, add or subtract of pass(), so the numbers are the same bit for bit.
+void filtfilt_lanes_sse2(std::size_t sections, const std::array<double, 5>* sos, double* x, std::size_t m) {
+  filtfilt_lanes(sections, sos, x, m, std::make_index_sequence<ZeroPhaseFilter::k_max_sections>());
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target("avx2")]] void filtfilt_lanes_avx2(std::size_t sections, const std::array<double, 5>* sos, double* x,
+                                                 std::size_t m) {
+  filtfilt_lanes(sections, sos, x, m, std::make_index_sequence<ZeroPhaseFilter::k_max_sections>());
+}
+
+void filtfilt_best(std::size_t sections, const std::array<double, 5>* sos, double* x, std::size_t m) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  (avx2 ? filtfilt_lanes_avx2 : filtfilt_lanes_sse2)(sections, sos, x, m);
+}
+#else
+void filtfilt_best(std::size_t sections, const std::array<double, 5>* sos, double* x, std::size_t m) {
+  filtfilt_lanes_sse2(sections, sos, x, m);
+}
+#endif
 
 }  // namespace
 
@@ -222,7 +245,7 @@ std::vector<std::vector<double>> ZeroPhaseFilter::apply_all(std::span<const std:
       for (std::size_t i = 0; i < n; ++i, lane += k_lanes) *lane = x[i];
       for (std::size_t i = 1; i <= pad; ++i, lane += k_lanes) *lane = 2.0 * x[n - 1] - x[n - 1 - i];
     }
-    filtfilt_lanes(sos.size(), sos.data(), e, m, std::make_index_sequence<k_max_sections>());
+    filtfilt_best(sos.size(), sos.data(), e, m);
     for (std::size_t l = 0; l < k_lanes && g + l < xs.size(); ++l) {
       std::vector<double>& y = out.emplace_back();
       y.reserve(n);

@@ -167,14 +167,18 @@ std::vector<Quantity> quantities(const Model& m) {
 }
 
 std::vector<Quantity> resolve_quantity(const Model& m, std::string_view name) {
+  return resolve_quantity(m, name, name.starts_with("channel:") ? std::vector<Quantity>() : quantities(m));
+}
+
+std::vector<Quantity> resolve_quantity(const Model& m, std::string_view name, std::span<const Quantity> all) {
   std::vector<Quantity> out;
   if (name.starts_with("channel:")) {
     const std::string_view ch_name = name.substr(8);
     add_channel(out, m, "channel", std::string(ch_name), std::string(ch_name).c_str(), "output channel");
     return out;
   }
-  for (Quantity& q : quantities(m))
-    if (q.family == name || q.name == name) out.push_back(std::move(q));
+  for (const Quantity& q : all)
+    if (q.family == name || q.name == name) out.push_back(q);
   return out;
 }
 

@@ -92,6 +92,40 @@ class IndexDeque {
   std::size_t head_ = 0, tail_ = 0;
 };
 
+// held_value() of each window [i, end_of(i)) of x that ends inside it, into out: monotonic
+// deques of indices, front the window's max (hi) / min (lo); only the one the statistic
+// reads (min reads the max, max the min, p2p both)
+template <bool Hi, bool Lo, class EndOf>
+void extrema(std::span<const double> x, Stat stat, EndOf end_of, std::vector<double>& out) {
+  const std::size_t n = x.size();
+  IndexDeque hi(Hi ? n : 0), lo(Lo ? n : 0);
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t e = end_of(i);
+    if (e > n) break;
+    for (; next < e; ++next) {
+      if constexpr (Hi) {
+        while (!hi.empty() && x[hi.back()] <= x[next]) hi.pop_back();
+        hi.push_back(next);
+      }
+      if constexpr (Lo) {
+        while (!lo.empty() && x[lo.back()] >= x[next]) lo.pop_back();
+        lo.push_back(next);
+      }
+    }
+    double wmax = 0.0, wmin = 0.0;
+    if constexpr (Hi) {
+      while (hi.front() < i) hi.pop_front();
+      wmax = x[hi.front()];
+    }
+    if constexpr (Lo) {
+      while (lo.front() < i) lo.pop_front();
+      wmin = x[lo.front()];
+    }
+    out.push_back(held_value(stat, wmax, wmin));
+  }
+}
+
 }  // namespace
 
 Worst worst_of(std::span<const double> values, Stat stat) {
@@ -142,18 +176,10 @@ std::vector<double> window_values(std::span<const double> x, Stat stat, std::siz
     return out;
   }
 
-  // monotonic deques of indices: front is the window's max (hi) / min (lo)
-  IndexDeque hi(n), lo(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    while (!hi.empty() && x[hi.back()] <= x[i]) hi.pop_back();
-    hi.push_back(i);
-    while (!lo.empty() && x[lo.back()] >= x[i]) lo.pop_back();
-    lo.push_back(i);
-    if (i + 1 < w) continue;
-    const std::size_t start = i + 1 - w;
-    while (hi.front() < start) hi.pop_front();
-    while (lo.front() < start) lo.pop_front();
-    out.push_back(held_value(stat, x[hi.front()], x[lo.front()]));
+  switch (stat) {
+    case Stat::min: extrema<true, false>(x, stat, [w](std::size_t i) { return i + w; }, out); break;
+    case Stat::max: extrema<false, true>(x, stat, [w](std::size_t i) { return i + w; }, out); break;
+    default: extrema<true, true>(x, stat, [w](std::size_t i) { return i + w; }, out); break;
   }
   return out;
 }
@@ -216,21 +242,10 @@ std::vector<double> window_values(std::span<const double> x, Stat stat, std::spa
     return out;
   }
 
-  // monotonic deques of indices over [i, end): front is the window's max (hi) / min (lo)
-  IndexDeque hi(n), lo(n);
-  std::size_t next = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t e = end_of(i);
-    if (e > n) break;
-    for (; next < e; ++next) {
-      while (!hi.empty() && x[hi.back()] <= x[next]) hi.pop_back();
-      hi.push_back(next);
-      while (!lo.empty() && x[lo.back()] >= x[next]) lo.pop_back();
-      lo.push_back(next);
-    }
-    while (hi.front() < i) hi.pop_front();
-    while (lo.front() < i) lo.pop_front();
-    out.push_back(held_value(stat, x[hi.front()], x[lo.front()]));
+  switch (stat) {
+    case Stat::min: extrema<true, false>(x, stat, end_of, out); break;
+    case Stat::max: extrema<false, true>(x, stat, end_of, out); break;
+    default: extrema<true, true>(x, stat, end_of, out); break;
   }
   return out;
 }
