@@ -130,10 +130,14 @@ void extrema(std::span<const double> x, Stat stat, EndOf end_of, std::vector<dou
 
 Worst worst_of(std::span<const double> values, Stat stat) {
   Worst best{std::numeric_limits<double>::quiet_NaN(), 0};
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const double v = values[i];
-    const bool better = std::isnan(best.value) || (stat == Stat::min ? v < best.value : v > best.value);
-    if (better) best = {v, i};
+  std::size_t i = 0;
+  while (i < values.size() && std::isnan(best.value)) best = {values[i], i}, ++i;  // the first number
+  if (stat == Stat::min) {
+    for (; i < values.size(); ++i)
+      if (values[i] < best.value) best = {values[i], i};
+  } else {
+    for (; i < values.size(); ++i)
+      if (values[i] > best.value) best = {values[i], i};
   }
   return best;
 }
