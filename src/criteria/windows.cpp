@@ -1,7 +1,6 @@
 // Sliding-window statistics in O(n): monotonic deques for the window's min and max,
 // running sums (about the signal's mean, against cancellation) for the RMS.
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -127,31 +126,6 @@ void extrema(std::span<const double> x, Stat stat, EndOf end_of, std::vector<dou
   }
 }
 
-// the extreme of two values, the later one of a tie (as the deques keep the later index of
-// equal values: the sign of a zero is the one they give)
-template <bool Max>
-double later_extreme(double earlier, double later) {
-  return (Max ? later >= earlier : later <= earlier) ? later : earlier;
-}
-
-// The max (Max) or min of each window of w samples of x, 1 < w < x.size(), no NaN in x, into
-// out: van Herk / Gil-Werman. In blocks of w samples, g[i] is the extreme from its block's
-// start to i and h[i] from i to its block's end; a window [i, i + w) spans at most two
-// blocks, so its extreme is that of h[i] and g[i + w - 1]. Three comparisons a sample, no
-// branch on the data, the same values as the deques (the extreme is one of the samples).
-template <bool Max>
-void block_extrema(std::span<const double> x, std::size_t w, double* g, double* h, std::vector<double>& out) {
-  const std::size_t n = x.size();
-  for (std::size_t b = 0; b < n; b += w) {
-    const std::size_t e = std::min(b + w, n);
-    g[b] = x[b];
-    for (std::size_t i = b + 1; i < e; ++i) g[i] = later_extreme<Max>(g[i - 1], x[i]);
-    h[e - 1] = x[e - 1];
-    for (std::size_t i = e - 1; i-- > b;) h[i] = later_extreme<Max>(x[i], h[i + 1]);
-  }
-  for (std::size_t i = 0; i + w <= n; ++i) out.push_back(later_extreme<Max>(h[i], g[i + w - 1]));
-}
-
 }  // namespace
 
 Worst worst_of(std::span<const double> values, Stat stat) {
@@ -206,21 +180,6 @@ std::vector<double> window_values(std::span<const double> x, Stat stat, std::siz
     return out;
   }
 
-  if (w > 1 && w < n && std::none_of(x.begin(), x.end(), [](double v) { return std::isnan(v); })) {
-    const std::unique_ptr<double[]> g(new double[n]), h(new double[n]);  // not zeroed: written before read
-    if (stat == Stat::min) {
-      block_extrema<true>(x, w, g.get(), h.get(), out);  // min reads the window's max
-    } else if (stat == Stat::max) {
-      block_extrema<false>(x, w, g.get(), h.get(), out);
-    } else {
-      std::vector<double> lo;
-      lo.reserve(n - w + 1);
-      block_extrema<true>(x, w, g.get(), h.get(), out);
-      block_extrema<false>(x, w, g.get(), h.get(), lo);
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] = held_value(stat, out[i], lo[i]);
-    }
-    return out;
-  }
   switch (stat) {
     case Stat::min: extrema<true, false>(x, stat, [w](std::size_t i) { return i + w; }, out); break;
     case Stat::max: extrema<false, true>(x, stat, [w](std::size_t i) { return i + w; }, out); break;

@@ -199,36 +199,3 @@ TEST(CriteriaWindows, WindowValuesAreEveryWindowsStatistic) {
   EXPECT_EQ(worst_of(vv, Stat::p2p).value, brute_var(x, Stat::p2p, len).value);
   EXPECT_TRUE(std::isnan(worst_of({}, Stat::max).value));
 }
-
-TEST(CriteriaWindows, FixedWindowsGiveTheDequesValuesBitForBit) {
-  // a fixed window takes its extremes by blocks (van Herk / Gil-Werman), varying lengths by the
-  // monotonic deques: with every length the same they must agree bit for bit, on ties and on
-  // the sign of a zero too (the later of equal samples); with a NaN the fixed window takes the deques
-  std::mt19937 gen(11);
-  std::uniform_int_distribution<int> level(-3, 3);
-  std::vector<double> x(500);
-  for (double& v : x) {
-    const int k = level(gen);
-    v = k == 0 ? (gen() % 2 ? 0.0 : -0.0) : 0.5 * k;  // many equal values, zeros of both signs
-  }
-  auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-      if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i]))) || std::signbit(a[i]) != std::signbit(b[i]))
-        return false;
-    return true;
-  };
-  for (int with_nan = 0; with_nan < 2; ++with_nan) {
-    if (with_nan) x[250] = std::numeric_limits<double>::quiet_NaN();
-    for (Stat s : {Stat::min, Stat::max, Stat::p2p})
-      for (std::size_t w : {2u, 3u, 7u, 64u, 499u}) {
-        const std::vector<std::size_t> len(x.size(), w);
-        EXPECT_TRUE(same_bits(window_values(x, s, w), window_values(x, s, len)))
-            << stat_name(s) << " w = " << w << (with_nan ? " with a NaN" : "");
-      }
-  }
-  // a zero of each sign held over a window: the sign is the later sample's, as the deques give
-  const std::vector<double> zeros = {0.0, -0.0, 0.0, -0.0};
-  EXPECT_TRUE(std::signbit(window_values(zeros, Stat::min, 2)[0]));
-  EXPECT_FALSE(std::signbit(window_values(zeros, Stat::min, 2)[1]));
-}
