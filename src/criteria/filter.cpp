@@ -146,7 +146,8 @@ std::vector<double> ZeroPhaseFilter::apply(std::span<const double> x) const {
 namespace {
 
 // four signals side by side, one per lane: g++ turns each operation on Lanes into the same
-// double operation on every lane (two SSE2 instructions, or one AVX2: filtfilt_best()), so a lane gets what pass() gives
+// double operation on every lane (two SSE2 instructions, or one AVX2: filtfilt_best()), so a
+// lane gets what pass() gives
 constexpr std::size_t k_lanes = 4;
 using Lanes = double __attribute__((vector_size(k_lanes * sizeof(double))));
 
