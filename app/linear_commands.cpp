@@ -27,6 +27,8 @@
 
 #include "frate/compat.hpp"
 #include "frate/errors.hpp"
+#include "frate/hunting.hpp"
+#include "frate/wheelset.hpp"
 #include "frate/input.hpp"
 #include "frate/linear_model.hpp"
 #include "frate/linear_output.hpp"
@@ -51,6 +53,7 @@ struct DeckArgs {
 };
 
 struct ModesArgs : DeckArgs {
+  std::optional<double> speed_mph;  // --speed-mph: a wheelset's speed (EXCIT TSPEED)
   bool slipping = false;
   bool side_bearings = false;
   double rail_length_ft = 39.0;
@@ -137,9 +140,26 @@ void add_deck(CLI::App* cmd, DeckArgs& a, const std::string& default_out) {
   cmd->add_flag("--quiet", a.quiet, "no progress and no notes on standard error");
 }
 
+// a wheelset's modes depend on its speed (docs/hunting.md): --speed-mph sets it; the other
+// vehicles' do not, and refuse it
+frate::Model load_at_speed(const ModesArgs& a) {
+  if (!a.speed_mph) return load(a);
+  frate::Input input = frate::read_input(a.deck, frate::cli::program_option(a.program));
+  if (frate::wheelset_description(input) == nullptr)
+    throw frate::InputError({"command line", 0, 0, "", "--speed-mph"},
+                            fmt::format("{} is a {} vehicle, whose modes do not depend on the speed: --speed-mph is for "
+                                        "a wheelset file (docs/hunting.md)",
+                                        a.deck, frate::program_name(input.program)));
+  if (!(*a.speed_mph > 0.0 && *a.speed_mph <= 1000.0))
+    throw frate::InputError({"command line", 0, 0, "", "--speed-mph"},
+                            fmt::format("{:g} mph is not a speed (0 < V <= 1000 mph)", *a.speed_mph));
+  input = frate::at_speed(input, *a.speed_mph);
+  return frate::build_model(input, frate::compat_profile(frate::cli::fidelity_option(a.compat), input.program));
+}
+
 int cmd_modes(const ModesArgs& a) {
   return guarded([&]() -> int {
-    const frate::Model m = load(a);
+    const frate::Model m = load_at_speed(a);
     frate::RunSession session = open_session("modes", a);
     frate::LinearizeOptions lo;
     lo.slipping = a.slipping;
@@ -283,6 +303,7 @@ void add_linear_commands(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   modes->add_flag("--no-plots", ma->no_plots, "draw no pictures");
+  modes->add_option("--speed-mph", ma->speed_mph, "a wheelset file's speed, mph (default: its [run] speed)");
   modes->callback([ma, &exit_code] { exit_code = cmd_modes(*ma); });
 
   auto fa = std::make_shared<FrespArgs>();

@@ -18,6 +18,7 @@ namespace vehicles {
 const VehicleKind& fratx1_kind();
 const VehicleKind& fratf1_kind();
 const VehicleKind& vehicle_file_kind();
+const VehicleKind& wheelset_kind();
 }  // namespace vehicles
 
 namespace {
@@ -51,6 +52,7 @@ struct Table {
     add(vehicles::fratx1_kind());
     add(vehicles::fratf1_kind());
     add(vehicles::vehicle_file_kind());
+    add(vehicles::wheelset_kind());  // id 3: a wheelset file (docs/hunting.md)
   }
 };
 

@@ -8,6 +8,7 @@
 
 #include "frate/vehicle_file.hpp"
 #include "frate/vehicle_registry.hpp"
+#include "frate/wheelset.hpp"
 #include "vehicles/fratx1/fratx1.hpp"
 
 namespace frate::vehicles {
@@ -16,7 +17,8 @@ const VehicleKind& fratx1_kind();
 
 namespace {
 
-bool claims(const std::string& path) { return is_vehicle_file(path); }
+// a .toml file that is not a wheelset file (WHEELSET's, docs/hunting.md)
+bool claims(const std::string& path) { return is_vehicle_file(path) && !is_wheelset_file(path); }
 
 }  // namespace
 

@@ -1,0 +1,65 @@
+#pragma once
+// The wheelset vehicle (docs/hunting.md): one wheelset on straight track, its lateral
+// displacement y and yaw ψ, held by lateral and yaw springs and dampers to a frame that
+// moves along the track at the speed V(t) = V0 + a·t. Contact functions from an
+// equivalent conicity or a tabulated contact-function file (src/contact/), Kalker's
+// linear creep with an optional Johnson–Vermeulen saturation, the flange as a stiff
+// contact beyond the flangeway clearance, the gravitational stiffness as a switch.
+//
+// It is described by a TOML file with a top-level [wheelset] table (docs/hunting.md),
+// read by the registry's WHEELSET kind (src/vehicles/wheelset/kind.cpp). The speed is
+// the Input's EXCIT TSPEED (mph) and its ramp TACCEL (mph/s), so a command that sets
+// TSPEED (`frate modes --speed-mph`, `frate hunting`) gives the same vehicle at another speed.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "frate/input.hpp"
+
+namespace frate {
+
+/// What a wheelset file describes, in lb, in, s, rad (the builder's input).
+struct WheelsetDescription : VehicleDescription {
+  std::string name;
+  double weight_lb = 0.0;         // W: the axle load on the rails, lb
+  double gravity_in_s2 = 386.09;  // g: mass = W/g, lb·s²/in
+  double yaw_inertia = 0.0;       // I, lb·in·s²
+  double r0_in = 0.0;             // centred rolling radius, in
+  double l0_in = 0.0;             // half the lateral distance between the contacts, in
+  double conicity = 0.0;          // λ (when no table)
+  std::string contact_table;      // contact-function CSV (docs/contact.md §1.3), resolved; "" = conicity
+  bool gravitational_stiffness = false;
+  double f11 = 0.0, f22 = 0.0;    // Kalker's linear coefficients per wheel, lb
+  double f23 = 0.0;               // lb·in
+  double f33 = 0.0;               // lb·in²
+  double mu = 0.0;                // friction coefficient of the saturation (0: linear creep)
+  double flange_clearance_in = 0.0, flange_stiffness = 0.0, flange_damping = 0.0;  // 0 stiffness: no flange
+  double k_lateral = 0.0, c_lateral = 0.0;  // wheelset to frame, lb/in, lb·s/in
+  double k_yaw = 0.0, c_yaw = 0.0;          // lb·in/rad, lb·in·s/rad
+  double y0_in = 0.0, psi0_rad = 0.0;       // the run's initial perturbation (from rest)
+
+  double mass() const { return weight_lb / gravity_in_s2; }
+};
+
+/// True when the text is a wheelset file: a line `[wheelset]` (a top-level table).
+bool is_wheelset_text(std::string_view text);
+
+/// True when `path` names a .toml file (is_vehicle_file) whose text is a wheelset file's:
+/// the registry's FileFormat::claims sees only the path, so this reads the file (a regular
+/// file below 64 MB; false when it cannot be read: its reader then says why).
+bool is_wheelset_file(const std::string& path);
+
+/// Reads a wheelset file's text into a validated Input of the WHEELSET kind. Throws
+/// InputError naming file, line, column, table and key: TOML syntax, an unknown key (with
+/// the nearest known one), a missing required key, a wrong type, a value out of range.
+Input parse_wheelset_file(std::string_view text, const std::string& file);
+
+/// The wheelset description of an Input, or nullptr when it is not a wheelset's.
+const WheelsetDescription* wheelset_description(const Input& in);
+
+/// mph to in/s (exactly 17.6).
+constexpr double mph_to_in_per_s(double mph) { return mph * 17.6; }
+
+}  // namespace frate

@@ -1,0 +1,205 @@
+// Wheelset files (frate/wheelset.hpp, docs/hunting.md §2): TOML with a top-level
+// [wheelset] table, read into an Input of the registry's WHEELSET kind. Every key is a bare
+// number in the unit docs/hunting.md gives (lb, in, s, rad); each error names file, line,
+// column, table and key.
+
+#include "frate/wheelset.hpp"
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "frate/atomic_file.hpp"
+#include "frate/errors.hpp"
+#include "frate/vehicle_file.hpp"
+#include "frate/vehicle_registry.hpp"
+#include "input/variables.hpp"
+
+#if defined(FRATE_HAVE_TOML)
+#include "core/toml_reader.hpp"
+#endif
+
+namespace frate {
+
+bool is_wheelset_text(std::string_view text) {
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(at, end - at);
+    while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r')) line.remove_suffix(1);
+    if (line == "[wheelset]" || line.rfind("[wheelset] ", 0) == 0 || line.rfind("[wheelset]#", 0) == 0) return true;
+    at = end + 1;
+  }
+  return false;
+}
+
+bool is_wheelset_file(const std::string& path) {
+  if (!is_vehicle_file(path)) return false;
+  try {
+    return is_wheelset_text(read_input_file(path, "vehicle file"));
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+const WheelsetDescription* wheelset_description(const Input& in) {
+  return dynamic_cast<const WheelsetDescription*>(in.vehicle.get());
+}
+
+#if defined(FRATE_HAVE_TOML)
+
+namespace {
+
+using Keys = std::vector<std::string_view>;
+
+/// One table of the file: its keys checked against the known ones, typed reads.
+class Section {
+ public:
+  Section(const TomlReader& rd, const toml::table* t, std::string path, Keys known)
+      : rd_(rd), t_(t), path_(std::move(path)), known_(std::move(known)) {
+    if (t_ == nullptr) return;
+    for (const auto& [k, v] : *t_) {
+      if (std::find(known_.begin(), known_.end(), k.str()) != known_.end()) continue;
+      throw rd_.error(k.source(), path_, std::string(k.str()),
+                      fmt::format("unknown key {}; did you mean {}?", k.str(),
+                                  detail::nearest_name(k.str(), std::span<const std::string_view>(known_))));
+    }
+  }
+  const toml::node* find(std::string_view key) const { return t_ ? t_->get(key) : nullptr; }
+  /// A number; `dflt` when absent (required without one); `positive` / nonneg checks.
+  double number(std::string_view key, std::optional<double> dflt, bool positive, bool nonneg = true) const {
+    const toml::node* n = find(key);
+    if (n == nullptr) {
+      if (dflt) return *dflt;
+      throw InputError({rd_.file, t_ ? static_cast<int>(t_->source().begin.line) : 0, 0, path_, std::string(key)},
+                       fmt::format("missing: [{}] needs {}", path_, key));
+    }
+    const double v = rd_.number(*n, path_, std::string(key));
+    if (positive && !(v > 0.0)) throw rd_.error(n->source(), path_, std::string(key), fmt::format("must be > 0, got {}", v));
+    if (nonneg && !(v >= 0.0)) throw rd_.error(n->source(), path_, std::string(key), fmt::format("must be >= 0, got {}", v));
+    return v;
+  }
+  bool boolean(std::string_view key, bool dflt) const {
+    const toml::node* n = find(key);
+    return n ? rd_.boolean(*n, path_, std::string(key)) : dflt;
+  }
+  std::string string(std::string_view key) const {
+    const toml::node* n = find(key);
+    return n ? rd_.string(*n, path_, std::string(key)) : std::string();
+  }
+  InputError error(std::string_view key, const std::string& problem) const {
+    const toml::node* n = find(key);
+    return n ? rd_.error(n->source(), path_, std::string(key), problem)
+             : InputError({rd_.file, 0, 0, path_, std::string(key)}, problem);
+  }
+
+ private:
+  const TomlReader& rd_;
+  const toml::table* t_;
+  std::string path_;
+  Keys known_;
+};
+
+const toml::table* table_of(const TomlReader& rd, const toml::table& doc, std::string_view name, bool required) {
+  const toml::node* n = doc.get(name);
+  if (n == nullptr) {
+    if (required) throw InputError({rd.file, 0, 0, std::string(name), ""}, fmt::format("missing: the file needs a [{}] table", name));
+    return nullptr;
+  }
+  if (!n->is_table()) throw rd.error(n->source(), "", std::string(name), "expected a table");
+  return n->as_table();
+}
+
+}  // namespace
+
+Input parse_wheelset_file(std::string_view text, const std::string& file) {
+  const TomlReader rd{file};
+  const toml::table doc = parse_toml(text, file);
+  const Keys top = {"wheelset", "contact", "creep", "flange", "suspension", "run"};
+  Section(rd, &doc, "", top);  // unknown top-level tables
+  auto d = std::make_shared<WheelsetDescription>();
+
+  const Section w(rd, table_of(rd, doc, "wheelset", true), "wheelset",
+                  {"name", "weight", "gravity", "yaw_inertia", "rolling_radius", "half_contact_spacing"});
+  d->name = w.string("name");
+  d->weight_lb = w.number("weight", std::nullopt, true);
+  d->gravity_in_s2 = w.number("gravity", 386.09, true);
+  d->yaw_inertia = w.number("yaw_inertia", std::nullopt, true);
+  d->r0_in = w.number("rolling_radius", std::nullopt, true);
+  d->l0_in = w.number("half_contact_spacing", std::nullopt, true);
+
+  const Section c(rd, table_of(rd, doc, "contact", true), "contact", {"conicity", "table", "gravitational_stiffness"});
+  const std::string table = c.string("table");
+  if (!table.empty() && c.find("conicity") != nullptr)
+    throw c.error("table", "give either conicity or table, not both");
+  if (table.empty()) {
+    d->conicity = c.number("conicity", std::nullopt, true);
+  } else {
+    const std::filesystem::path p(table);
+    d->contact_table = p.is_absolute() ? table : (std::filesystem::path(file).parent_path() / p).string();
+  }
+  d->gravitational_stiffness = c.boolean("gravitational_stiffness", false);
+
+  const Section k(rd, table_of(rd, doc, "creep", true), "creep", {"f11", "f22", "f23", "f33", "mu"});
+  d->f11 = k.number("f11", std::nullopt, true);
+  d->f22 = k.number("f22", std::nullopt, true);
+  d->f23 = k.number("f23", 0.0, false, false);
+  d->f33 = k.number("f33", 0.0, false);
+  d->mu = k.number("mu", 0.0, false);
+
+  const Section f(rd, table_of(rd, doc, "flange", false), "flange", {"clearance", "stiffness", "damping"});
+  if (f.find("stiffness") != nullptr || f.find("clearance") != nullptr) {
+    d->flange_clearance_in = f.number("clearance", std::nullopt, true);
+    d->flange_stiffness = f.number("stiffness", std::nullopt, true);
+    d->flange_damping = f.number("damping", 0.0, false);
+  }
+
+  const Section s(rd, table_of(rd, doc, "suspension", false), "suspension",
+                  {"lateral_stiffness", "yaw_stiffness", "lateral_damping", "yaw_damping"});
+  d->k_lateral = s.number("lateral_stiffness", 0.0, false);
+  d->k_yaw = s.number("yaw_stiffness", 0.0, false);
+  d->c_lateral = s.number("lateral_damping", 0.0, false);
+  d->c_yaw = s.number("yaw_damping", 0.0, false);
+
+  Input in;
+  in.program = vehicle_kind_id("WHEELSET");
+  in.source = file;
+  in.contrl.iplot = {1, 1};
+  in.excit.sinein = false;
+  const Section r(rd, table_of(rd, doc, "run", false), "run",
+                  {"speed", "speed_ramp", "time_step", "stop_time", "print_every", "initial_lateral", "initial_yaw"});
+  in.excit.tspeed = r.number("speed", 50.0, true);
+  in.excit.taccel = r.number("speed_ramp", 0.0, false, false);
+  in.contrl.deltat = r.number("time_step", 1e-4, true);
+  in.contrl.stoptm = r.number("stop_time", 2.0, true);
+  const double every = r.number("print_every", 10.0, true);
+  if (every != std::floor(every) || every > 1e6) throw r.error("print_every", "must be a whole number of steps, 1 to 1e6");
+  in.contrl.iprint = static_cast<int>(every);
+  if (in.contrl.stoptm / in.contrl.deltat > 1e8)
+    throw r.error("time_step", fmt::format("{:g} s steps to {:g} s are more than 1e8 steps", in.contrl.deltat, in.contrl.stoptm));
+  d->y0_in = r.number("initial_lateral", 0.0, false, false);
+  d->psi0_rad = r.number("initial_yaw", 0.0, false, false);
+  const double v_end = in.excit.tspeed + in.excit.taccel * in.contrl.stoptm;
+  if (!(v_end > 0.0))
+    throw r.error("speed_ramp", fmt::format("the ramp from {:g} mph at {:g} mph/s reaches 0 mph before stop_time = {:g} s",
+                                            in.excit.tspeed, in.excit.taccel, in.contrl.stoptm));
+  in.vehicle = std::move(d);
+  return in;
+}
+
+#else
+
+Input parse_wheelset_file(std::string_view, const std::string& file) {
+  throw InputError({file, 0, 0, "", ""}, "this frate was built without TOML support (toml++): wheelset files cannot be read");
+}
+
+#endif
+
+}  // namespace frate

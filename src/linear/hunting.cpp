@@ -1,0 +1,254 @@
+// Hunting analysis (frate/hunting.hpp, docs/hunting.md §4, §5).
+
+#include "frate/hunting.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "frate/errors.hpp"
+#include "frate/linear_model.hpp"
+#include "frate/model.hpp"
+#include "frate/numbers.hpp"
+#include "frate/simulator.hpp"
+#include "frate/wheelset.hpp"
+
+namespace frate {
+
+namespace {
+
+constexpr double mph_to_ft_s = 22.0 / 15.0;
+constexpr int max_grid = 10'000;
+constexpr int max_bisections = 200;
+
+bool cancelled(const std::atomic<bool>* c) { return c != nullptr && c->load(std::memory_order_relaxed); }
+
+}  // namespace
+
+Input at_speed(const Input& in, double mph) {
+  Input out = in;
+  out.excit.tspeed = mph;
+  out.excit.taccel = 0.0;
+  return out;
+}
+
+HuntingSpeed least_damped_mode(const Input& in, const CompatProfile& cp, double mph) {
+  const Model m = build_model(at_speed(in, mph), cp);
+  const LinearModel lm = linearize(m);
+  HuntingSpeed best;
+  best.speed_mph = mph;
+  best.damping_ratio = std::numeric_limits<double>::infinity();
+  for (const linear::Mode& mode : model_modes(lm)) {
+    if (!mode.oscillatory || !(mode.damping_ratio < best.damping_ratio)) continue;
+    best.damping_ratio = mode.damping_ratio;
+    best.frequency_hz = mode.damped_frequency_hz;
+  }
+  if (!std::isfinite(best.damping_ratio))
+    throw NumericalError(0.0, "", fmt::format("at {:g} mph the linearised system has no oscillatory mode", mph));
+  best.wavelength_ft = mph * mph_to_ft_s / best.frequency_hz;
+  return best;
+}
+
+LinearHunting linear_hunting(const Input& in, const CompatProfile& cp, const HuntingOptions& o,
+                             const std::atomic<bool>* cancel) {
+  const SourceLocation at{"command line", 0, 0, "", "--speeds"};
+  if (!(o.from_mph > 0.0) || !(o.to_mph >= o.from_mph) || !(o.step_mph > 0.0) || !std::isfinite(o.to_mph))
+    throw InputError(at, fmt::format("{:g}:{:g}:{:g} is not a speed grid A:B:S with 0 < A <= B and S > 0 (mph)",
+                                     o.from_mph, o.to_mph, o.step_mph));
+  const double n_grid = std::floor((o.to_mph - o.from_mph) / o.step_mph * (1.0 + 1e-12)) + 1.0;
+  if (n_grid > max_grid)
+    throw InputError(at, fmt::format("{:g}:{:g}:{:g} is {:g} speeds, more than {}", o.from_mph, o.to_mph, o.step_mph,
+                                     n_grid, max_grid));
+  LinearHunting h;
+  const int n = static_cast<int>(n_grid);
+  for (int i = 0; i < n && !cancelled(cancel); ++i)
+    h.speeds.push_back(least_damped_mode(in, cp, o.from_mph + i * o.step_mph));
+  for (std::size_t i = 1; i < h.speeds.size(); ++i) {
+    if (!(h.speeds[i - 1].damping_ratio > 0.0 && h.speeds[i].damping_ratio <= 0.0)) continue;
+    double lo = h.speeds[i - 1].speed_mph, hi = h.speeds[i].speed_mph;
+    HuntingSpeed at_hi = h.speeds[i];
+    while (hi - lo > o.rel_tolerance * hi && h.bisections < max_bisections && !cancelled(cancel)) {
+      const double mid = 0.5 * (lo + hi);
+      const HuntingSpeed s = least_damped_mode(in, cp, mid);
+      ++h.bisections;
+      if (s.damping_ratio > 0.0) {
+        lo = mid;
+      } else {
+        hi = mid;
+        at_hi = s;
+      }
+    }
+    // the crossing: the bracket's midpoint, with the mode there
+    h.critical = least_damped_mode(in, cp, 0.5 * (lo + hi));
+    h.bracket_mph = hi - lo;
+    break;
+  }
+  return h;
+}
+
+namespace {
+
+/// Peaks of |y| as the run goes: a local extreme of y where ẏ changes sign.
+class PeakObserver final : public StepObserver {
+ public:
+  PeakObserver(NonlinearHunting& out, double v0_mph, double rate) : out_(out), v0_(v0_mph), rate_(rate) {}
+  void on_frame(long, const FrameView& f) override {
+    const double yd = f.y[0], y = f.y[1];
+    if (have_ && prev_yd_ * yd < 0.0 && out_.t_s.size() < out_.t_s.capacity()) {
+      out_.t_s.push_back(f.t);
+      out_.speed_mph.push_back(v0_ - rate_ * f.t);
+      out_.amplitude_in.push_back(std::abs(y));
+    }
+    prev_yd_ = yd;
+    have_ = true;
+  }
+
+ private:
+  NonlinearHunting& out_;
+  double v0_, rate_;
+  double prev_yd_ = 0.0;
+  bool have_ = false;
+};
+
+}  // namespace
+
+NonlinearHunting nonlinear_hunting(const Input& in, const CompatProfile& cp, const NonlinearOptions& o,
+                                   const std::atomic<bool>* cancel) {
+  const SourceLocation at{"command line", 0, 0, "", "--ramp"};
+  if (!(o.to_mph > 0.0) || !(o.from_mph > o.to_mph) || !(o.ramp_mph_per_s > 0.0))
+    throw InputError(at, fmt::format("a ramp from {:g} to {:g} mph at {:g} mph/s: it needs from > to > 0 and a rate > 0",
+                                     o.from_mph, o.to_mph, o.ramp_mph_per_s));
+  const WheelsetDescription* d = wheelset_description(in);
+  if (d == nullptr) throw InputError({in.source, 0, 0, "", ""}, "the nonlinear critical speed needs a wheelset file");
+  if (!(d->flange_stiffness > 0.0) && !(d->mu > 0.0))
+    throw InputError({in.source, 0, 0, "creep", "mu"},
+                     "a linear wheelset has no limit cycle: the nonlinear critical speed needs a [flange] or creep "
+                     "saturation (mu > 0)");
+  Input ramp = in;
+  ramp.excit.tspeed = o.from_mph;
+  ramp.excit.taccel = -o.ramp_mph_per_s;
+  ramp.contrl.stoptm = (o.from_mph - o.to_mph) / o.ramp_mph_per_s;
+  const Model m = build_model(ramp, cp);
+  State s0;
+  s0.y.assign(static_cast<std::size_t>(m.n_state()), 0.0);
+  NonlinearHunting out;
+  out.initial_lateral_in = o.initial_lateral_in != 0.0 ? o.initial_lateral_in : d->y0_in != 0.0 ? d->y0_in : 0.05;
+  out.threshold_in = o.threshold_in > 0.0 ? o.threshold_in : 0.01;
+  s0.y[1] = out.initial_lateral_in;
+  s0.y[3] = d->psi0_rad;
+  // at most one peak per step: reserve for a peak every 10 steps, then stop storing
+  out.t_s.reserve(static_cast<std::size_t>(m.n_steps / 10 + 16));
+  out.speed_mph.reserve(out.t_s.capacity());
+  out.amplitude_in.reserve(out.t_s.capacity());
+  Simulator sim(m, std::move(s0), 1e6);
+  PeakObserver obs(out, o.from_mph, o.ramp_mph_per_s);
+  obs.on_frame(0, sim.frame());
+  sim.advance_to(m.n_steps, obs, cancel);
+  out.interrupted = cancelled(cancel);
+  if (sim.failure())
+    throw NumericalError(sim.failure()->t, sim.failure()->dof, "the ramp run blew up: " + sim.failure()->message);
+  const double threshold = out.threshold_in;
+  for (double a : out.amplitude_in) out.max_amplitude_in = std::max(out.max_amplitude_in, a);
+  if (!(out.max_amplitude_in >= threshold)) {
+    out.note = fmt::format("no limit cycle: the largest amplitude was {:.4g} in, under the {:g} in threshold; start the "
+                           "ramp higher or perturb more",
+                           out.max_amplitude_in, threshold);
+    return out;
+  }
+  std::size_t last = out.amplitude_in.size();
+  for (std::size_t i = out.amplitude_in.size(); i-- > 0;)
+    if (out.amplitude_in[i] >= threshold) {
+      last = i;
+      break;
+    }
+  if (last + 1 >= out.amplitude_in.size()) {
+    out.note = fmt::format("the limit cycle was still there at {:g} mph, the end of the ramp: end it lower", o.to_mph);
+    return out;
+  }
+  out.critical_mph = out.speed_mph[last];
+  out.note = fmt::format("the limit cycle (largest amplitude {:.4g} in) died at {:.4g} mph: the last peak of |y| at or "
+                         "above {:g} in, at t = {:.4g} s",
+                         out.max_amplitude_in, *out.critical_mph, threshold, out.t_s[last]);
+  return out;
+}
+
+std::string hunting_csv(const LinearHunting& h) {
+  std::string s = "speed_mph,least_damping_ratio,frequency_hz,wavelength_ft\n";
+  for (const HuntingSpeed& p : h.speeds)
+    s += fmt::format("{},{},{},{}\n", shortest(p.speed_mph), shortest(p.damping_ratio), shortest(p.frequency_hz),
+                     shortest(p.wavelength_ft));
+  return s;
+}
+
+PlotSpec hunting_plot(const LinearHunting& h, const std::string& title) {
+  PlotSpec p;
+  p.title = title;
+  p.x_label = "speed, mph";
+  p.y_label = "least damping ratio, -";
+  Curve c;
+  c.label = "least damped oscillatory mode";
+  for (const HuntingSpeed& s : h.speeds) {
+    c.x.push_back(s.speed_mph);
+    c.y.push_back(s.damping_ratio);
+  }
+  p.curves.push_back(std::move(c));
+  if (!h.speeds.empty()) {
+    Curve zero;
+    zero.label = "zero damping";
+    zero.x = {h.speeds.front().speed_mph, h.speeds.back().speed_mph};
+    zero.y = {0.0, 0.0};
+    p.curves.push_back(std::move(zero));
+  }
+  return p;
+}
+
+std::string hunting_report(const Input& in, const HuntingOptions& o, const LinearHunting& h,
+                           const NonlinearHunting* nl, const NonlinearOptions* nlo) {
+  std::string md = fmt::format("# Hunting: {}\n\n", in.source);
+  if (const WheelsetDescription* d = wheelset_description(in)) {
+    md += fmt::format("Vehicle: {} (a wheelset, docs/hunting.md): W = {:g} lb, m = W/g with g = {:g} in/s², "
+                      "I = {:g} lb·in·s², r0 = {:g} in, l0 = {:g} in, {}, f11 = {:g} lb, f22 = {:g} lb, f23 = {:g} lb·in, "
+                      "f33 = {:g} lb·in², ky = {:g} lb/in, kψ = {:g} lb·in/rad, cy = {:g} lb·s/in, cψ = {:g} lb·in·s/rad, "
+                      "gravitational stiffness {}, {}, {}.\n\n",
+                      d->name.empty() ? "unnamed" : d->name, d->weight_lb, d->gravity_in_s2, d->yaw_inertia, d->r0_in,
+                      d->l0_in,
+                      d->contact_table.empty() ? fmt::format("equivalent conicity λ = {:g}", d->conicity)
+                                               : "contact functions from " + d->contact_table,
+                      d->f11, d->f22, d->f23, d->f33, d->k_lateral, d->k_yaw, d->c_lateral, d->c_yaw,
+                      d->gravitational_stiffness ? "on" : "off",
+                      d->mu > 0.0 ? fmt::format("Johnson–Vermeulen saturation at μ = {:g}", d->mu) : "linear creep",
+                      d->flange_stiffness > 0.0 ? fmt::format("flange beyond {:g} in at {:g} lb/in",
+                                                              d->flange_clearance_in, d->flange_stiffness)
+                                                : "no flange");
+  }
+  md += "## Linear critical speed\n\n";
+  md += fmt::format("Speeds {:g} to {:g} mph in steps of {:g} mph ({} speeds, hunting.csv, hunting.svg): at each, the "
+                    "least damped oscillatory mode of the system linearised about its equilibrium.\n\n",
+                    o.from_mph, o.to_mph, o.step_mph, h.speeds.size());
+  if (h.critical) {
+    const HuntingSpeed& c = *h.critical;
+    md += fmt::format("**Linear critical speed: {:.10g} mph** ({:.10g} ft/s), where the least damping ratio crosses "
+                      "zero; located by bisection to a bracket of {:.3g} mph ({} bisections). Frequency there "
+                      "{:.6g} Hz, wavelength V/f = {:.6g} ft ({:.6g} in).\n\n",
+                      c.speed_mph, c.speed_mph * mph_to_ft_s, h.bracket_mph, h.bisections, c.frequency_hz,
+                      c.wavelength_ft, 12.0 * c.wavelength_ft);
+  } else {
+    md += "No crossing: the least damping ratio does not change sign from positive to zero or below on this grid.\n\n";
+  }
+  if (nl != nullptr && nlo != nullptr) {
+    md += "## Nonlinear critical speed\n\n";
+    md += fmt::format("A run (RK4, DELTAT = {:g} s) on a speed ramp from {:g} mph down to {:g} mph at {:g} mph/s, from "
+                      "rest at y = {:g} in; the peaks of |y| are followed until the limit cycle dies (threshold "
+                      "{:g} in).\n\n",
+                      in.contrl.deltat, nlo->from_mph, nlo->to_mph, nlo->ramp_mph_per_s, nl->initial_lateral_in,
+                      nl->threshold_in);
+    md += nl->critical_mph ? fmt::format("**Nonlinear critical speed: {:.5g} mph**. {}.\n", *nl->critical_mph, nl->note)
+                           : fmt::format("No nonlinear critical speed: {}.\n", nl->note);
+    if (nl->interrupted) md += "\nThe run was interrupted: what is above is what ran.\n";
+  }
+  return md;
+}
+
+}  // namespace frate

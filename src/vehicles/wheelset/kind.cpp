@@ -1,0 +1,37 @@
+// The wheelset's entry in the vehicle registry (frate/vehicle_registry.hpp): a .toml file
+// whose text has a top-level [wheelset] table (is_wheelset_file, docs/hunting.md; the
+// VEHICLE kind claims the other .toml files), its reader
+// (src/input/wheelset_file.cpp), builder and channel table (wheelset.cpp).
+
+#include <string>
+
+#include "frate/vehicle_file.hpp"
+#include "frate/vehicle_registry.hpp"
+#include "frate/wheelset.hpp"
+#include "vehicles/wheelset/wheelset.hpp"
+
+namespace frate::vehicles {
+
+std::span<const Channel> wheelset_channel_table();
+std::span<const std::string_view> wheelset_group_titles();
+
+namespace {
+
+bool claims(const std::string& path) { return is_wheelset_file(path); }
+
+}  // namespace
+
+const VehicleKind& wheelset_kind() {
+  static const FileFormat format{claims, parse_wheelset_file};
+  static const VehicleKind k{"WHEELSET",
+                             "a wheelset on creep to a frame at speed V, docs/hunting.md",
+                             nullptr,
+                             &format,
+                             build_wheelset,
+                             wheelset_channel_table,
+                             wheelset_group_titles,
+                             nullptr};
+  return k;
+}
+
+}  // namespace frate::vehicles

@@ -1,0 +1,172 @@
+// The wheelset vehicle: its derivative, energy, channels and builder (wheelset.hpp).
+
+#include "vehicles/wheelset/wheelset.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "frate/channels.hpp"
+#include "frate/errors.hpp"
+#include "frate/run.hpp"
+#include "vehicles/common/build_common.hpp"
+
+namespace frate::vehicles {
+
+namespace {
+
+double lateral(const Model&, const FrameView& f) { return f.y[1]; }
+double yaw_mrad(const Model&, const FrameView& f) { return 1e3 * f.y[3]; }
+double creep_lateral(const Model&, const FrameView& f) { return f.force[fy_left] + f.force[fy_right]; }
+double flange(const Model&, const FrameView& f) { return f.force[f_flange]; }
+double creep_yaw(const Model&, const FrameView& f) {
+  return f.force[fx_right] - f.force[fx_left];  // lb; times l0 the yaw moment
+}
+
+const std::array<Channel, 5> table{{
+    {1, 1, "g01c1_wheelset_lateral", "WHEELSET LATERAL Y, INCHES", "in", lateral},
+    {1, 2, "g01c2_wheelset_yaw", "WHEELSET YAW PSI, MRAD", "mrad", yaw_mrad},
+    {2, 1, "g02c1_creep_lateral", "LATERAL CREEP FORCE, BOTH WHEELS, LB", "lb", creep_lateral},
+    {2, 2, "g02c2_flange", "FLANGE FORCE, LB", "lb", flange},
+    {2, 3, "g02c3_creep_longitudinal_difference", "LONGITUDINAL CREEP FX_R - FX_L, LB", "lb", creep_yaw},
+}};
+constexpr std::string_view titles[] = {"WHEELSET LATERAL AND YAW", "CREEP AND FLANGE FORCES"};
+constexpr std::string_view points[] = {"wheelset.centre"};
+
+std::span<const Channel> wheelset_channels() { return table; }
+
+}  // namespace
+
+Wheelset::Wheelset(const WheelsetDescription& d, contact::ContactGeometry geometry, double v0_in_s, double a_in_s2)
+    : d_(d),
+      geometry_(std::move(geometry)),
+      creep_{d.f11, d.f22, d.f23, d.f33},
+      saturation_{d.mu},
+      flange_{d.flange_clearance_in, d.flange_stiffness, d.flange_damping},
+      v0_(v0_in_s),
+      a_(a_in_s2) {}
+
+double Wheelset::forces(double t, const double* y, double* force) const noexcept {
+  const double v = speed_in_s(t);
+  const double yd = y[0], u = y[1], psid = y[2], psi = y[3];
+  const contact::ContactPoint p = geometry_.at(u);
+  const double r0 = d_.r0_in, l0 = d_.l0_in;
+  const contact::Creepages left{-l0 * psid / v - (p.r_left_in - r0) / r0, yd / v - psi,
+                                psid / v - std::sin(p.angle_left_rad) / p.r_left_in};
+  const contact::Creepages right{l0 * psid / v - (p.r_right_in - r0) / r0, yd / v - psi,
+                                 psid / v + std::sin(p.angle_right_rad) / p.r_right_in};
+  contact::CreepForces fl = creep_.forces(left), fr = creep_.forces(right);
+  if (saturation_.mu > 0.0) {
+    const double n = 0.5 * d_.weight_lb;  // the static wheel load
+    fl = saturation_.saturate(fl, n);
+    fr = saturation_.saturate(fr, n);
+  }
+  force[fx_left] = fl.fx_lb;
+  force[fx_right] = fr.fx_lb;
+  force[fy_left] = fl.fy_lb;
+  force[fy_right] = fr.fy_lb;
+  force[mz_spin] = fl.mz_lb_in + fr.mz_lb_in;
+  force[f_flange] = flange_.force(u, yd);
+  force[f_gravity] = d_.gravitational_stiffness ? 0.5 * d_.weight_lb *
+                                                      (std::tan(p.angle_right_rad - p.roll_rad) -
+                                                       std::tan(p.angle_left_rad + p.roll_rad))
+                                                : 0.0;
+  force[f_lateral_suspension] = -d_.k_lateral * u - d_.c_lateral * yd;
+  force[m_yaw_suspension] = -d_.k_yaw * psi - d_.c_yaw * psid;
+  const auto slip = [](const contact::CreepForces& f, const contact::Creepages& s) {
+    return f.fx_lb * s.xi_x + f.fy_lb * s.xi_y + f.mz_lb_in * s.phi_per_in;
+  };
+  return v * (slip(fl, left) + slip(fr, right));
+}
+
+void Wheelset::derivatives(const Model& m, const Memory&, double t, const double* y, double* dydt,
+                           Workspace& ws) const {
+  rail_inputs(m, t, ws);
+  forces(t, y, ws.force.data());
+  rates_from_forces(m, y, ws.force.data(), nullptr, dydt);
+}
+
+void Wheelset::rates_from_forces(const Model& m, const double* y, const double* f, const double*,
+                                 double* dydt) const {
+  dydt[0] = (f[fy_left] + f[fy_right] + f[f_flange] + f[f_gravity] + f[f_lateral_suspension]) / m.mass[0];
+  dydt[1] = y[0];
+  dydt[2] = (d_.l0_in * (f[fx_right] - f[fx_left]) + f[mz_spin] + f[m_yaw_suspension]) / m.mass[1];
+  dydt[3] = y[2];
+}
+
+State Wheelset::closed_form_statics(const Model&) const {
+  State s;
+  s.y.assign(4, 0.0);
+  return s;
+}
+
+Energy Wheelset::energy(const Model& m, const State& s, double) const {
+  Energy e;
+  e.kinetic = 0.5 * (m.mass[0] * s.y[0] * s.y[0] + m.mass[1] * s.y[2] * s.y[2]);
+  e.elastic = 0.5 * (d_.k_lateral * s.y[1] * s.y[1] + d_.k_yaw * s.y[3] * s.y[3]) + flange_.energy(s.y[1]);
+  if (d_.gravitational_stiffness) {  // -∫0^y F_grav dy by Simpson's rule, 64 panels
+    constexpr int n = 64;
+    const double h = s.y[1] / n;
+    const auto f = [&](double u) {
+      const contact::ContactPoint p = geometry_.at(u);
+      return 0.5 * d_.weight_lb * (std::tan(p.angle_right_rad - p.roll_rad) - std::tan(p.angle_left_rad + p.roll_rad));
+    };
+    double sum = f(0.0) + f(s.y[1]);
+    for (int i = 1; i < n; ++i) sum += (i % 2 == 1 ? 4.0 : 2.0) * f(i * h);
+    e.gravity = -sum * h / 3.0;
+  }
+  return e;
+}
+
+std::vector<InitialDeflection> Wheelset::initial_deflections(const Model&, const State& s) const {
+  return {{"Y", s.y[1]}, {"PSI", s.y[3]}};
+}
+
+std::span<const Channel> Wheelset::channels() const { return table; }
+std::span<const std::string_view> Wheelset::group_titles() const { return titles; }
+std::span<const std::string_view> Wheelset::point_names() const { return points; }
+
+PointMotion Wheelset::point_motion(const Model&, std::string_view point, const FrameView& f) const {
+  if (point != points[0]) throw Error(fmt::format("WHEELSET has no point {}", point));
+  PointMotion p;
+  p.x = f.y[1];
+  p.xd = f.y[0];
+  p.xdd = f.ydot[0];
+  return p;
+}
+
+std::span<const Channel> wheelset_channel_table() { return wheelset_channels(); }
+std::span<const std::string_view> wheelset_group_titles() { return titles; }
+
+Model build_wheelset(const Input& in, const CompatProfile& cp) {
+  const WheelsetDescription* d = wheelset_description(in);
+  if (d == nullptr) throw ModelError("the WHEELSET vehicle needs a wheelset file's description");
+  const double v0 = mph_to_in_per_s(in.excit.tspeed), a = mph_to_in_per_s(in.excit.taccel);
+  if (!(v0 > 0.0)) throw ModelError(fmt::format("the wheelset needs a speed above 0 mph (it is {:g} mph)", in.excit.tspeed));
+  const double v_end = v0 + a * in.contrl.stoptm;
+  if (!(v_end > 0.0))
+    throw ModelError(fmt::format("the speed ramp of {:g} mph/s from {:g} mph reaches 0 mph at {:g} s, before the stop "
+                                 "time {:g} s",
+                                 in.excit.taccel, in.excit.tspeed, -v0 / a, in.contrl.stoptm));
+  contact::ContactGeometry geometry = d->contact_table.empty()
+                                          ? contact::ContactGeometry(contact::ConicalContact::from_cone(
+                                                d->r0_in, d->l0_in, d->conicity))
+                                          : contact::ContactGeometry(contact::read_contact_table(d->contact_table));
+  Model m;
+  fill_run_fields(in, cp, m);
+  m.g = d->gravity_in_s2;
+  m.n_modes = 0;
+  m.n_lading = 0;
+  m.n_dof = 2;
+  m.n_springs = m.n_force = wheelset_forces;
+  m.dof = DofIndex{};
+  m.dof_names = {"Y1", "PSI1"};
+  m.force_names = {"FX_L", "FX_R", "FY_L", "FY_R", "MZ_SPIN", "F_FLANGE", "F_GRAV", "F_LAT_SUSP", "M_YAW_SUSP"};
+  m.mass = {d->mass(), d->yaw_inertia};
+  m.rotational = {0, 1};
+  m.vehicle = std::make_shared<Wheelset>(*d, std::move(geometry), v0, a);
+  return m;
+}
+
+}  // namespace frate::vehicles

@@ -1,0 +1,78 @@
+#pragma once
+// The wheelset vehicle (frate/wheelset.hpp, docs/hunting.md §1). Two DOFs, in the
+// Appendix B layout: y[0] = ẏ, y[1] = y (in, + towards the left rail), y[2] = ψ̇,
+// y[3] = ψ (rad, + nose to the left, about the upward axis). With V the speed (in/s),
+// per wheel (L at +l0, R at -l0), from the contact functions at y (docs/contact.md §1):
+//   ξx_L = -l0·ψ̇/V - (r_L - r0)/r0      ξx_R = +l0·ψ̇/V - (r_R - r0)/r0
+//   ξy   = ẏ/V - ψ                       (both wheels)
+//   φ_L  = ψ̇/V - sin δ_L / r_L          φ_R  = ψ̇/V + sin δ_R / r_R
+//   (Fx, Fy, Mz) = LinearCreep(f11, f22, f23, f33), saturated by Johnson–Vermeulen at
+//                  μ·W/2 when μ > 0 (contact/creep.hpp)
+//   m·ÿ = Fy_L + Fy_R + F_flange(y, ẏ) + F_grav(y) - ky·y - cy·ẏ
+//   I·ψ̈ = l0·(Fx_R - Fx_L) + Mz_L + Mz_R - kψ·ψ - cψ·ψ̇
+//   F_grav = (W/2)·(tan(δ_R - φ) - tan(δ_L + φ))  when the switch is on, else 0
+// Creep forces are taken in the track plane (cos δ = 1), as the linear theory does.
+
+#include <array>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "contact/contact_functions.hpp"
+#include "contact/creep.hpp"
+#include "contact/flange.hpp"
+#include "frate/model.hpp"
+#include "frate/run.hpp"
+#include "frate/vehicle.hpp"
+#include "frate/wheelset.hpp"
+
+namespace frate::vehicles {
+
+/// The force table of the wheelset (Model::force_names), lb or lb·in.
+enum WheelsetForce : int {
+  fx_left = 0, fx_right, fy_left, fy_right, mz_spin, f_flange, f_gravity, f_lateral_suspension, m_yaw_suspension,
+  wheelset_forces
+};
+
+class Wheelset final : public Vehicle {
+ public:
+  Wheelset(const WheelsetDescription& d, contact::ContactGeometry geometry, double v0_in_s, double a_in_s2);
+
+  std::string_view name() const override { return "WHEELSET"; }
+  MemoryLayout memory_layout() const override { return {}; }
+  void derivatives(const Model& m, const Memory& mem, double t, const double* y, double* dydt,
+                   Workspace& ws) const override;
+  void rates_from_forces(const Model& m, const double* y, const double* force, const double* creep,
+                         double* dydt) const override;
+  State closed_form_statics(const Model& m) const override;
+  double static_weight(const Model&) const override { return d_.weight_lb; }
+  Energy energy(const Model& m, const State& s, double t) const override;
+  std::vector<InitialDeflection> initial_deflections(const Model& m, const State& s) const override;
+  std::span<const int> separating_springs() const override { return {}; }
+  std::span<const Channel> channels() const override;
+  std::span<const std::string_view> group_titles() const override;
+  std::span<const ChannelRole> criteria_channels() const override { return {}; }
+  std::span<const std::string_view> point_names() const override;
+  PointMotion point_motion(const Model& m, std::string_view point, const FrameView& f) const override;
+
+  /// V(t), in/s.
+  double speed_in_s(double t) const noexcept { return v0_ + a_ * t; }
+  /// The forces of the table at (t, y) into `force` (wheelset_forces of them); returns
+  /// the power of the creep forces in the slip, V·Σ(Fx·ξx + Fy·ξy + Mz·φ), lb·in/s (<= 0).
+  double forces(double t, const double* y, double* force) const noexcept;
+  const WheelsetDescription& description() const { return d_; }
+
+ private:
+  WheelsetDescription d_;
+  contact::ContactGeometry geometry_;
+  contact::LinearCreep creep_;
+  contact::JohnsonVermeulen saturation_;
+  contact::FlangeContact flange_;
+  double v0_, a_;  // V(t) = v0 + a·t, in/s, in/s²
+};
+
+/// The model of a wheelset Input (registry builder). Throws ModelError when the speed is not
+/// positive over the run.
+Model build_wheelset(const Input& in, const CompatProfile& cp);
+
+}  // namespace frate::vehicles
