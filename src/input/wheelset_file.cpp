@@ -179,6 +179,7 @@ Input parse_wheelset_file(std::string_view text, const std::string& file) {
   in.excit.taccel = r.number("speed_ramp", 0.0, false, false);
   in.contrl.deltat = r.number("time_step", 1e-4, true);
   in.contrl.stoptm = r.number("stop_time", 2.0, true);
+  in.contrl.startm = 0.0;  // frames stored from the start
   const double every = r.number("print_every", 10.0, true);
   if (every != std::floor(every) || every > 1e6) throw r.error("print_every", "must be a whole number of steps, 1 to 1e6");
   in.contrl.iprint = static_cast<int>(every);

@@ -244,7 +244,7 @@ std::string hunting_report(const Input& in, const HuntingOptions& o, const Linea
                       "{:g} in).\n\n",
                       in.contrl.deltat, nlo->from_mph, nlo->to_mph, nlo->ramp_mph_per_s, nl->initial_lateral_in,
                       nl->threshold_in);
-    md += nl->critical_mph ? fmt::format("**Nonlinear critical speed: {:.5g} mph**. {}.\n", *nl->critical_mph, nl->note)
+    md += nl->critical_mph ? fmt::format("**Nonlinear critical speed: {:.5g} mph**: {}.\n", *nl->critical_mph, nl->note)
                            : fmt::format("No nonlinear critical speed: {}.\n", nl->note);
     if (nl->interrupted) md += "\nThe run was interrupted: what is above is what ran.\n";
   }

@@ -287,6 +287,22 @@ TEST(HuntingCommand, BadSpeedsAndAVehicleWithoutSpeedAreInputErrors) {
   fs::remove_all(out);
 }
 
+TEST(HuntingCommand, NonlinearReportsWhereTheLimitCycleDies) {
+  const fs::path out = fresh("nonlinear");
+  auto r = testing::frate("hunting " + flange_path + " --speeds 20:200:20 --nonlinear --ramp 150:40:5 --out " +
+                          out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("nonlinear critical speed "), std::string::npos) << r.output;
+  EXPECT_NE(testing::slurp(out / "hunting.md").find("**Nonlinear critical speed: "), std::string::npos);
+  // the linear wheelset has no limit cycle: refused, and nothing written
+  fs::remove_all(out);
+  r = testing::frate("hunting " + wickens_path + " --speeds 20:200:20 --nonlinear --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("a linear wheelset has no limit cycle"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "hunting.csv"));
+  fs::remove_all(out);
+}
+
 TEST(HuntingCommand, ModesTakesTheSpeed) {
   const fs::path out = fresh("modes");
   const auto r = testing::frate("modes " + wickens_path + " --speed-mph 100 --no-plots --out " + out.string());
