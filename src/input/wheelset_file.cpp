@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "frate/atomic_file.hpp"
+#include "contact/contact_functions.hpp"
 #include "frate/errors.hpp"
 #include "frate/vehicle_file.hpp"
 #include "frate/vehicle_registry.hpp"
@@ -144,6 +145,15 @@ Input parse_wheelset_file(std::string_view text, const std::string& file) {
   } else {
     const std::filesystem::path p(table);
     d->contact_table = p.is_absolute() ? table : (std::filesystem::path(file).parent_path() / p).string();
+    // read it now, so that a missing or bad table is told at its key (the builder reads it again)
+    try {
+      const contact::TabulatedContact t = contact::read_contact_table(d->contact_table);
+      if (!t.covers(0.0)) throw c.error("table", fmt::format("{} does not cover y = 0", d->contact_table));
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw c.error("table", e.what());
+    }
   }
   d->gravitational_stiffness = c.boolean("gravitational_stiffness", false);
 

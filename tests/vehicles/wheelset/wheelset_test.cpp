@@ -5,8 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -116,6 +120,38 @@ TEST(Wheelset, CriticalSpeedFallsAsConicityRises) {
     EXPECT_LT(h.critical->speed_mph, last) << lambda;
     last = h.critical->speed_mph;
   }
+}
+
+TEST(Wheelset, ATabulatedConeHasTheConesCriticalSpeed) {
+  // the cone of λ = 0.10 as a contact-function table (docs/contact.md §1.3), rows 0.05 in apart
+  const fs::path dir = fs::temp_directory_path() / "frate_wheelset_table";
+  fs::create_directories(dir);
+  std::string csv = "y_in,r_left_in,r_right_in,angle_left_rad,angle_right_rad,roll_rad\n";
+  for (int i = -10; i <= 10; ++i) {
+    const double y = 0.05 * i;
+    csv += fmt::format("{},{},{},{},{},{}\n", y, r0 + 0.1 * y, r0 - 0.1 * y, std::atan(0.1), std::atan(0.1), 0.1 * y / l0);
+  }
+  std::ofstream(dir / "cone.csv") << csv;
+  std::string text = testing::slurp(wickens_path);
+  const std::string cone = "conicity = 0.10 ";
+  ASSERT_NE(text.find(cone), std::string::npos);
+  text.replace(text.find(cone), cone.size(), "table = \"cone.csv\" ");
+  const Input in = parse_input(text, (dir / "w.toml").string(), vehicle_kind_id("WHEELSET"));
+  EXPECT_EQ(wheelset_description(in)->contact_table, (dir / "cone.csv").string());
+  HuntingOptions o;
+  o.from_mph = 20.0;
+  o.to_mph = 300.0;
+  o.step_mph = 10.0;
+  const LinearHunting h = linear_hunting(in, documented(), o);
+  ASSERT_TRUE(h.critical.has_value());
+  const ClosedForm cf = wickens_closed_form(0.10);
+  EXPECT_NEAR(h.critical->speed_mph, cf.v_mph, 1e-6 * cf.v_mph);
+  // a table that is not there is told at its key
+  text.replace(text.find("cone.csv"), 8, "none.csv");
+  const std::string e = testing::error_of([&] { (void)parse_input(text, (dir / "w.toml").string(), vehicle_kind_id("WHEELSET")); });
+  EXPECT_NE(e.find("group contact, variable table: "), std::string::npos) << e;
+  EXPECT_NE(e.find("none.csv"), std::string::npos) << e;
+  fs::remove_all(dir);
 }
 
 // the mean period between upward zero crossings of y
