@@ -35,4 +35,14 @@ struct FlangeContact {
   }
 };
 
+/// Nadal's limit (Nadal 1908; Iwnicki, Handbook of Railway Vehicle Dynamics, ch. 8): the
+/// single-wheel L/V at which a flange of angle δ (rad, to the horizontal) with friction
+/// coefficient μ at the flange contact starts to climb the rail,
+///   (L/V)_limit = (tan δ − μ)/(1 + μ·tan δ)
+/// e.g. δ = 75°, μ = 0.5: 1.128. (docs/contact.md §6.1.)
+inline double nadal_limit(double flange_angle_rad, double mu) noexcept {
+  const double t = std::tan(flange_angle_rad);
+  return (t - mu) / (1.0 + mu * t);
+}
+
 }  // namespace frate::contact

@@ -131,6 +131,18 @@ TEST(CreepContact, EllipseCoefficientsAndSaturationTogether) {
   EXPECT_NEAR(big.fx_lb, -0.3 * 20000.0, 1e-9);
 }
 
+TEST(ContactFlange, NadalsLimit) {
+  constexpr double deg = 3.14159265358979323846 / 180.0;
+  // (tan 75° - 0.5)/(1 + 0.5 tan 75°), tan 75° = 2 + sqrt 3
+  const double t75 = 2.0 + std::sqrt(3.0);
+  EXPECT_NEAR(nadal_limit(75.0 * deg, 0.5), (t75 - 0.5) / (1.0 + 0.5 * t75), 1e-12);
+  EXPECT_NEAR(nadal_limit(75.0 * deg, 0.5), 1.1277, 1e-4);
+  EXPECT_NEAR(nadal_limit(63.0 * deg, 0.5), 0.7382, 1e-4);
+  EXPECT_NEAR(nadal_limit(70.0 * deg, 0.0), std::tan(70.0 * deg), 1e-12);  // no friction: tan δ
+  EXPECT_LT(nadal_limit(70.0 * deg, 0.6), nadal_limit(70.0 * deg, 0.3));   // friction lowers it
+  EXPECT_LT(nadal_limit(60.0 * deg, 0.5), nadal_limit(70.0 * deg, 0.5));   // a steeper flange raises it
+}
+
 TEST(ContactFlange, DeadBandThenStiffRestoringSpring) {
   const FlangeContact f{0.375, 2.0e6, 1000.0};
   EXPECT_EQ(f.force(0.3, 5.0), 0.0);
