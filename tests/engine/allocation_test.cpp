@@ -15,7 +15,9 @@
 #include <gtest/gtest.h>
 
 #include "frate/run.hpp"
+#include "frate/input.hpp"
 #include "frate/run_options.hpp"
+#include "frate/simulator.hpp"
 #include "frate/vehicle_registry.hpp"
 #include "model/fixtures.hpp"
 
@@ -121,6 +123,25 @@ TEST(EngineAllocation, TheTrackWindowRefillsWithoutAllocating) {
   EXPECT_GT(a, 0);
   EXPECT_EQ(a, b);
   std::filesystem::remove_all(dir);
+}
+
+// the wheelset (docs/hunting.md): its steps from a perturbed state into flange contact,
+// on a speed ramp, allocate nothing
+TEST(EngineAllocation, TheWheelsetLoopAllocatesNothing) {
+  class Nothing final : public StepObserver {
+    void on_frame(long, const FrameView&) override {}
+  } nothing;
+  Input in = read_input(FRATE_SOURCE_DIR "/examples/vehicles/wickens-wheelset-flange.toml");
+  in.excit.tspeed = 150.0;  // above the critical speed: the motion grows to the flange
+  in.excit.taccel = -10.0;
+  in.contrl.stoptm = 1.0;
+  const Model m = build_model(in, compat_profile(Fidelity::documented, in.program));
+  State s0;
+  s0.y = {0.0, 0.5, 0.0, 0.0};  // y = 0.5 in: in flange contact
+  Simulator sim(m, s0);
+  const long before = allocations.load();
+  EXPECT_TRUE(sim.advance_to(m.n_steps, nothing));
+  EXPECT_EQ(allocations.load() - before, 0);
 }
 
 }  // namespace
