@@ -68,17 +68,11 @@ LinearHunting linear_hunting(const Input& in, const CompatProfile& cp, const Hun
   for (std::size_t i = 1; i < h.speeds.size(); ++i) {
     if (!(h.speeds[i - 1].damping_ratio > 0.0 && h.speeds[i].damping_ratio <= 0.0)) continue;
     double lo = h.speeds[i - 1].speed_mph, hi = h.speeds[i].speed_mph;
-    HuntingSpeed at_hi = h.speeds[i];
     while (hi - lo > o.rel_tolerance * hi && h.bisections < max_bisections && !cancelled(cancel)) {
       const double mid = 0.5 * (lo + hi);
       const HuntingSpeed s = least_damped_mode(in, cp, mid);
       ++h.bisections;
-      if (s.damping_ratio > 0.0) {
-        lo = mid;
-      } else {
-        hi = mid;
-        at_hi = s;
-      }
+      (s.damping_ratio > 0.0 ? lo : hi) = mid;
     }
     // the crossing: the bracket's midpoint, with the mode there
     h.critical = least_damped_mode(in, cp, 0.5 * (lo + hi));

@@ -5,15 +5,11 @@
 
 #include <string>
 
-#include "frate/vehicle_file.hpp"
 #include "frate/vehicle_registry.hpp"
 #include "frate/wheelset.hpp"
 #include "vehicles/wheelset/wheelset.hpp"
 
 namespace frate::vehicles {
-
-std::span<const Channel> wheelset_channel_table();
-std::span<const std::string_view> wheelset_group_titles();
 
 namespace {
 

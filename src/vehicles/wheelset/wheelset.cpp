@@ -34,8 +34,6 @@ const std::array<Channel, 5> table{{
 constexpr std::string_view titles[] = {"WHEELSET LATERAL AND YAW", "CREEP AND FLANGE FORCES"};
 constexpr std::string_view points[] = {"wheelset.centre"};
 
-std::span<const Channel> wheelset_channels() { return table; }
-
 }  // namespace
 
 Wheelset::Wheelset(const WheelsetDescription& d, contact::ContactGeometry geometry, double v0_in_s, double a_in_s2)
@@ -68,10 +66,7 @@ double Wheelset::forces(double t, const double* y, double* force) const noexcept
   force[fy_right] = fr.fy_lb;
   force[mz_spin] = fl.mz_lb_in + fr.mz_lb_in;
   force[f_flange] = flange_.force(u, yd);
-  force[f_gravity] = d_.gravitational_stiffness ? 0.5 * d_.weight_lb *
-                                                      (std::tan(p.angle_right_rad - p.roll_rad) -
-                                                       std::tan(p.angle_left_rad + p.roll_rad))
-                                                : 0.0;
+  force[f_gravity] = d_.gravitational_stiffness ? gravity_force(p) : 0.0;
   force[f_lateral_suspension] = -d_.k_lateral * u - d_.c_lateral * yd;
   force[m_yaw_suspension] = -d_.k_yaw * psi - d_.c_yaw * psid;
   const auto slip = [](const contact::CreepForces& f, const contact::Creepages& s) {
@@ -108,10 +103,7 @@ Energy Wheelset::energy(const Model& m, const State& s, double) const {
   if (d_.gravitational_stiffness) {  // -∫0^y F_grav dy by Simpson's rule, 64 panels
     constexpr int n = 64;
     const double h = s.y[1] / n;
-    const auto f = [&](double u) {
-      const contact::ContactPoint p = geometry_.at(u);
-      return 0.5 * d_.weight_lb * (std::tan(p.angle_right_rad - p.roll_rad) - std::tan(p.angle_left_rad + p.roll_rad));
-    };
+    const auto f = [&](double u) { return gravity_force(geometry_.at(u)); };
     double sum = f(0.0) + f(s.y[1]);
     for (int i = 1; i < n; ++i) sum += (i % 2 == 1 ? 4.0 : 2.0) * f(i * h);
     e.gravity = -sum * h / 3.0;
@@ -136,7 +128,11 @@ PointMotion Wheelset::point_motion(const Model&, std::string_view point, const F
   return p;
 }
 
-std::span<const Channel> wheelset_channel_table() { return wheelset_channels(); }
+double Wheelset::gravity_force(const contact::ContactPoint& p) const noexcept {
+  return 0.5 * d_.weight_lb * (std::tan(p.angle_right_rad - p.roll_rad) - std::tan(p.angle_left_rad + p.roll_rad));
+}
+
+std::span<const Channel> wheelset_channel_table() { return table; }
 std::span<const std::string_view> wheelset_group_titles() { return titles; }
 
 Model build_wheelset(const Input& in, const CompatProfile& cp) {

@@ -63,6 +63,9 @@ class Wheelset final : public Vehicle {
   const WheelsetDescription& description() const { return d_; }
 
  private:
+  /// F_grav at a contact: (W/2)·(tan(δ_R − φ) − tan(δ_L + φ)), lb.
+  double gravity_force(const contact::ContactPoint& p) const noexcept;
+
   WheelsetDescription d_;
   contact::ContactGeometry geometry_;
   contact::LinearCreep creep_;
@@ -70,6 +73,10 @@ class Wheelset final : public Vehicle {
   contact::FlangeContact flange_;
   double v0_, a_;  // V(t) = v0 + a·t, in/s, in/s²
 };
+
+/// Its channel table and group titles, without a model (the registry's).
+std::span<const Channel> wheelset_channel_table();
+std::span<const std::string_view> wheelset_group_titles();
 
 /// The model of a wheelset Input (registry builder). Throws ModelError when the speed is not
 /// positive over the run.
