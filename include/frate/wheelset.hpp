@@ -35,6 +35,14 @@ struct WheelsetDescription : VehicleDescription {
   double f23 = 0.0;               // lb·in
   double f33 = 0.0;               // lb·in²
   double mu = 0.0;                // friction coefficient of the saturation (0: linear creep)
+  /// Instead of f11, f22, f23: Kalker's coefficients (c11, c22, c23 at the ellipse's a/b and
+  /// ν) on the Hertz ellipse at W/2 from the curvatures (docs/contact.md §2, §3, §4).
+  struct Kalker {
+    double rail_head_radius_in = 0.0;      // the rail head's transverse radius (> 0)
+    double wheel_profile_radius_in = 0.0;  // the tread's transverse radius; 0: a cone (flat)
+    double young_psi = 30.0e6, poisson = 0.28;
+  };
+  std::optional<Kalker> kalker;
   double flange_clearance_in = 0.0, flange_stiffness = 0.0, flange_damping = 0.0;  // 0 stiffness: no flange
   double k_lateral = 0.0, c_lateral = 0.0;  // wheelset to frame, lb/in, lb·s/in
   double k_yaw = 0.0, c_yaw = 0.0;          // lb·in/rad, lb·in·s/rad

@@ -6,6 +6,7 @@
 #include "frate/wheelset.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -157,10 +158,30 @@ Input parse_wheelset_file(std::string_view text, const std::string& file) {
   }
   d->gravitational_stiffness = c.boolean("gravitational_stiffness", false);
 
-  const Section k(rd, table_of(rd, doc, "creep", true), "creep", {"f11", "f22", "f23", "f33", "mu"});
-  d->f11 = k.number("f11", std::nullopt, true);
-  d->f22 = k.number("f22", std::nullopt, true);
-  d->f23 = k.number("f23", 0.0, false, false);
+  const Section k(rd, table_of(rd, doc, "creep", true), "creep",
+                  {"f11", "f22", "f23", "f33", "mu", "kalker", "rail_head_radius", "wheel_profile_radius",
+                   "young_modulus", "poisson"});
+  if (k.boolean("kalker", false)) {
+    for (const char* given : {"f11", "f22", "f23"})
+      if (k.find(given) != nullptr)
+        throw k.error(given, "with kalker = true the coefficients come from Kalker's table: give no f11, f22, f23");
+    WheelsetDescription::Kalker kk;
+    kk.rail_head_radius_in = k.number("rail_head_radius", std::nullopt, true);
+    kk.wheel_profile_radius_in = k.number("wheel_profile_radius", 0.0, false, false);
+    kk.young_psi = k.number("young_modulus", 30.0e6, true);
+    kk.poisson = k.number("poisson", 0.28, false);
+    if (!(kk.poisson < 0.5)) throw k.error("poisson", fmt::format("must be below 0.5, got {}", kk.poisson));
+    if (kk.wheel_profile_radius_in != 0.0 && !(std::abs(kk.wheel_profile_radius_in) > kk.rail_head_radius_in))
+      throw k.error("wheel_profile_radius", "a hollow tread (< 0) must be flatter than the rail head: "
+                                            "|wheel_profile_radius| > rail_head_radius");
+    d->kalker = kk;
+  } else {
+    for (const char* kalker_only : {"rail_head_radius", "wheel_profile_radius", "young_modulus", "poisson"})
+      if (k.find(kalker_only) != nullptr) throw k.error(kalker_only, "is for kalker = true");
+    d->f11 = k.number("f11", std::nullopt, true);
+    d->f22 = k.number("f22", std::nullopt, true);
+    d->f23 = k.number("f23", 0.0, false, false);
+  }
   d->f33 = k.number("f33", 0.0, false);
   d->mu = k.number("mu", 0.0, false);
 

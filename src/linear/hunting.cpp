@@ -14,6 +14,7 @@
 #include "frate/numbers.hpp"
 #include "frate/simulator.hpp"
 #include "frate/wheelset.hpp"
+#include "vehicles/wheelset/wheelset.hpp"
 
 namespace frate {
 
@@ -201,11 +202,17 @@ PlotSpec hunting_plot(const LinearHunting& h, const std::string& title) {
 std::string hunting_report(const Input& in, const HuntingOptions& o, const LinearHunting& h,
                            const NonlinearHunting* nl, const NonlinearOptions* nlo) {
   std::string md = fmt::format("# Hunting: {}\n\n", in.source);
-  if (const WheelsetDescription* d = wheelset_description(in)) {
+  // the description as the model has it (Kalker's coefficients resolved)
+  std::optional<WheelsetDescription> resolved;
+  if (wheelset_description(in) != nullptr) {
+    const Model m = build_model(at_speed(in, in.excit.tspeed), compat_profile(Fidelity::documented, in.program));
+    resolved = dynamic_cast<const vehicles::Wheelset&>(*m.vehicle).description();
+  }
+  if (const WheelsetDescription* d = resolved ? &*resolved : nullptr) {
     md += fmt::format("Vehicle: {} (a wheelset, docs/hunting.md): W = {:g} lb, m = W/g with g = {:g} in/s², "
                       "I = {:g} lb·in·s², r0 = {:g} in, l0 = {:g} in, {}, f11 = {:g} lb, f22 = {:g} lb, f23 = {:g} lb·in, "
                       "f33 = {:g} lb·in², ky = {:g} lb/in, kψ = {:g} lb·in/rad, cy = {:g} lb·s/in, cψ = {:g} lb·in·s/rad, "
-                      "gravitational stiffness {}, {}, {}.\n\n",
+                      "gravitational stiffness {}, {}, {}.{}\n\n",
                       d->name.empty() ? "unnamed" : d->name, d->weight_lb, d->gravity_in_s2, d->yaw_inertia, d->r0_in,
                       d->l0_in,
                       d->contact_table.empty() ? fmt::format("equivalent conicity λ = {:g}", d->conicity)
@@ -215,7 +222,16 @@ std::string hunting_report(const Input& in, const HuntingOptions& o, const Linea
                       d->mu > 0.0 ? fmt::format("Johnson–Vermeulen saturation at μ = {:g}", d->mu) : "linear creep",
                       d->flange_stiffness > 0.0 ? fmt::format("flange beyond {:g} in at {:g} lb/in",
                                                               d->flange_clearance_in, d->flange_stiffness)
-                                                : "no flange");
+                                                : "no flange",
+                      d->kalker ? fmt::format(" The creep coefficients are Kalker's (c11, c22, c23 at ν = {:g}) on the "
+                                              "Hertz ellipse at W/2, rail head radius {:g} in, tread radius {}, "
+                                              "E = {:g} psi (docs/contact.md §2–§4).",
+                                              d->kalker->poisson, d->kalker->rail_head_radius_in,
+                                              d->kalker->wheel_profile_radius_in != 0.0
+                                                  ? fmt::format("{:g} in", d->kalker->wheel_profile_radius_in)
+                                                  : std::string("flat (a cone)"),
+                                              d->kalker->young_psi)
+                                : std::string());
   }
   md += "## Linear critical speed\n\n";
   md += fmt::format("Speeds {:g} to {:g} mph in steps of {:g} mph ({} speeds, hunting.csv, hunting.svg): at each, the "

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "contact/hertz.hpp"
+#include "contact/kalker.hpp"
 #include "frate/channels.hpp"
 #include "frate/errors.hpp"
 #include "frate/run.hpp"
@@ -149,6 +151,22 @@ Model build_wheelset(const Input& in, const CompatProfile& cp) {
                                           ? contact::ContactGeometry(contact::ConicalContact::from_cone(
                                                 d->r0_in, d->l0_in, d->conicity))
                                           : contact::ContactGeometry(contact::read_contact_table(d->contact_table));
+  WheelsetDescription desc = *d;
+  if (d->kalker) {  // f11, f22, f23 from Hertz and Kalker at the static wheel load (docs/contact.md §2-§4)
+    const auto& k = *d->kalker;
+    const contact::ContactMaterial mat{k.young_psi, k.poisson};
+    contact::WheelRailCurvatures cv;
+    cv.wheel_rolling_radius_in = d->r0_in / std::cos(geometry.at(0.0).angle_left_rad);  // Meusnier
+    cv.wheel_profile_curvature = k.wheel_profile_radius_in != 0.0 ? 1.0 / k.wheel_profile_radius_in : 0.0;
+    cv.rail_profile_curvature = 1.0 / k.rail_head_radius_in;
+    const contact::HertzContact h = contact::HertzContact::wheel_on_rail(cv, mat);
+    contact::KalkerCoefficients c = contact::kalker_coefficients(h.a_over_b(), k.poisson);
+    const contact::LinearCreep lc =
+        contact::LinearCreep::kalker(mat.shear_modulus_psi(), h.ellipse(0.5 * d->weight_lb), c);
+    desc.f11 = lc.f11_lb;
+    desc.f22 = lc.f22_lb;
+    desc.f23 = lc.f23_lb_in;  // f33 stays the file's: c33 is not tabulated (docs/contact.md §3.3)
+  }
   Model m;
   fill_run_fields(in, cp, m);
   m.g = d->gravity_in_s2;
@@ -161,7 +179,7 @@ Model build_wheelset(const Input& in, const CompatProfile& cp) {
   m.force_names = {"FX_L", "FX_R", "FY_L", "FY_R", "MZ_SPIN", "F_FLANGE", "F_GRAV", "F_LAT_SUSP", "M_YAW_SUSP"};
   m.mass = {d->mass(), d->yaw_inertia};
   m.rotational = {0, 1};
-  m.vehicle = std::make_shared<Wheelset>(*d, std::move(geometry), v0, a);
+  m.vehicle = std::make_shared<Wheelset>(desc, std::move(geometry), v0, a);
   return m;
 }
 

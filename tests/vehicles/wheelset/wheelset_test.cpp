@@ -26,6 +26,9 @@
 #include "frate/wheelset.hpp"
 #include "support/command.hpp"
 #include "support/errors.hpp"
+#include "contact/hertz.hpp"
+#include "contact/kalker.hpp"
+#include "contact/creep.hpp"
 #include "vehicles/wheelset/wheelset.hpp"
 
 namespace frate {
@@ -152,6 +155,37 @@ TEST(Wheelset, ATabulatedConeHasTheConesCriticalSpeed) {
   EXPECT_NE(e.find("group contact, variable table: "), std::string::npos) << e;
   EXPECT_NE(e.find("none.csv"), std::string::npos) << e;
   fs::remove_all(dir);
+}
+
+TEST(Wheelset, KalkersCoefficientsOnTheHertzEllipse) {
+  // a cone on a 10-in rail head, E = 30e6 psi, ν = 0.28, at W/2 = 1350 lb (docs/contact.md §2-§4)
+  std::string text = testing::slurp(wickens_path);
+  const std::string given = "f11 = 1.2e6                    # lb, longitudinal\nf22 = 1.1e6                    # lb, lateral\n";
+  ASSERT_NE(text.find(given), std::string::npos);
+  text.replace(text.find(given), given.size(), "kalker = true\nrail_head_radius = 10.0\n");
+  const Input in = parse_input(text, "w.toml", vehicle_kind_id("WHEELSET"));
+  const Model m = build_model(in, documented());
+  const WheelsetDescription& d = dynamic_cast<const vehicles::Wheelset&>(*m.vehicle).description();
+  const contact::ContactMaterial mat{30.0e6, 0.28};
+  contact::WheelRailCurvatures cv;
+  cv.wheel_rolling_radius_in = r0 / std::cos(std::atan(0.1));
+  cv.rail_profile_curvature = 0.1;
+  const contact::HertzContact h = contact::HertzContact::wheel_on_rail(cv, mat);
+  const contact::HertzEllipse e = h.ellipse(1350.0);
+  const contact::KalkerCoefficients c = contact::kalker_coefficients(h.a_over_b(), 0.28);
+  const double g_ab = mat.shear_modulus_psi() * e.a_in * e.b_in;
+  EXPECT_NEAR(d.f11, g_ab * c.c11, 1e-9 * d.f11);
+  EXPECT_NEAR(d.f22, g_ab * c.c22, 1e-9 * d.f22);
+  EXPECT_GT(d.f23, 0.0);
+  EXPECT_GT(d.f11, d.f22);  // c11 > c22 at ν > 0
+  EXPECT_GT(d.f11, 1e5);    // of the order of the Wickens values, 10^5..10^6 lb
+  EXPECT_LT(d.f11, 1e7);
+  // f11 and f22 are not given with kalker = true
+  std::string both = text;
+  both.replace(both.find("kalker = true"), 13, "kalker = true\nf11 = 1e6");
+  EXPECT_NE(testing::error_of([&] { (void)parse_input(both, "w.toml", vehicle_kind_id("WHEELSET")); })
+                .find("variable f11: with kalker = true the coefficients come from Kalker's table"),
+            std::string::npos);
 }
 
 // the mean period between upward zero crossings of y
