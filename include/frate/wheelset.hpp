@@ -43,6 +43,8 @@ struct WheelsetDescription : VehicleDescription {
     double young_psi = 30.0e6, poisson = 0.28;
   };
   std::optional<Kalker> kalker;
+  /// With mu > 0: Polach's law (needs kalker) instead of Johnson–Vermeulen (contact.md §5).
+  bool polach = false;
   double flange_clearance_in = 0.0, flange_stiffness = 0.0, flange_damping = 0.0;  // 0 stiffness: no flange
   double k_lateral = 0.0, c_lateral = 0.0;  // wheelset to frame, lb/in, lb·s/in
   double k_yaw = 0.0, c_yaw = 0.0;          // lb·in/rad, lb·in·s/rad

@@ -159,7 +159,7 @@ Input parse_wheelset_file(std::string_view text, const std::string& file) {
   d->gravitational_stiffness = c.boolean("gravitational_stiffness", false);
 
   const Section k(rd, table_of(rd, doc, "creep", true), "creep",
-                  {"f11", "f22", "f23", "f33", "mu", "kalker", "rail_head_radius", "wheel_profile_radius",
+                  {"f11", "f22", "f23", "f33", "mu", "saturation", "kalker", "rail_head_radius", "wheel_profile_radius",
                    "young_modulus", "poisson"});
   if (k.boolean("kalker", false)) {
     for (const char* given : {"f11", "f22", "f23"})
@@ -184,6 +184,13 @@ Input parse_wheelset_file(std::string_view text, const std::string& file) {
   }
   d->f33 = k.number("f33", 0.0, false);
   d->mu = k.number("mu", 0.0, false);
+  const std::string law = k.string("saturation");
+  if (!law.empty() && law != "johnson-vermeulen" && law != "polach")
+    throw k.error("saturation", fmt::format("'{}' is not a saturation law: johnson-vermeulen or polach", law));
+  if (!law.empty() && !(d->mu > 0.0)) throw k.error("saturation", "a saturation law needs mu > 0");
+  d->polach = law == "polach";
+  if (d->polach && !d->kalker)
+    throw k.error("saturation", "polach needs kalker = true (it takes the Hertz ellipse and Kalker's coefficients)");
 
   const Section f(rd, table_of(rd, doc, "flange", false), "flange", {"clearance", "stiffness", "damping"});
   if (f.find("stiffness") != nullptr || f.find("clearance") != nullptr) {

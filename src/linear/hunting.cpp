@@ -219,7 +219,8 @@ std::string hunting_report(const Input& in, const HuntingOptions& o, const Linea
                                                : "contact functions from " + d->contact_table,
                       d->f11, d->f22, d->f23, d->f33, d->k_lateral, d->k_yaw, d->c_lateral, d->c_yaw,
                       d->gravitational_stiffness ? "on" : "off",
-                      d->mu > 0.0 ? fmt::format("Johnson–Vermeulen saturation at μ = {:g}", d->mu) : "linear creep",
+                      d->mu > 0.0 ? fmt::format("{} saturation at μ = {:g}", d->polach ? "Polach" : "Johnson–Vermeulen", d->mu)
+                                  : "linear creep",
                       d->flange_stiffness > 0.0 ? fmt::format("flange beyond {:g} in at {:g} lb/in",
                                                               d->flange_clearance_in, d->flange_stiffness)
                                                 : "no flange",

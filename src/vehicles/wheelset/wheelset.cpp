@@ -38,12 +38,14 @@ constexpr std::string_view points[] = {"wheelset.centre"};
 
 }  // namespace
 
-Wheelset::Wheelset(const WheelsetDescription& d, contact::ContactGeometry geometry, double v0_in_s, double a_in_s2)
+Wheelset::Wheelset(const WheelsetDescription& d, contact::ContactGeometry geometry, double v0_in_s, double a_in_s2,
+                   std::optional<PolachSetup> polach)
     : d_(d),
       geometry_(std::move(geometry)),
       creep_{d.f11, d.f22, d.f23, d.f33},
       saturation_{d.mu},
       flange_{d.flange_clearance_in, d.flange_stiffness, d.flange_damping},
+      polach_(polach),
       v0_(v0_in_s),
       a_(a_in_s2) {}
 
@@ -57,8 +59,12 @@ double Wheelset::forces(double t, const double* y, double* force) const noexcept
   const contact::Creepages right{l0 * psid / v - (p.r_right_in - r0) / r0, yd / v - psi,
                                  psid / v + std::sin(p.angle_right_rad) / p.r_right_in};
   contact::CreepForces fl = creep_.forces(left), fr = creep_.forces(right);
-  if (saturation_.mu > 0.0) {
-    const double n = 0.5 * d_.weight_lb;  // the static wheel load
+  const double n = 0.5 * d_.weight_lb;  // the static wheel load
+  if (polach_) {
+    const contact::Polach law{d_.mu};
+    fl = law.forces(left, polach_->shear_modulus_psi, polach_->ellipse, polach_->coefficients, n);
+    fr = law.forces(right, polach_->shear_modulus_psi, polach_->ellipse, polach_->coefficients, n);
+  } else if (saturation_.mu > 0.0) {
     fl = saturation_.saturate(fl, n);
     fr = saturation_.saturate(fr, n);
   }
@@ -152,6 +158,7 @@ Model build_wheelset(const Input& in, const CompatProfile& cp) {
                                                 d->r0_in, d->l0_in, d->conicity))
                                           : contact::ContactGeometry(contact::read_contact_table(d->contact_table));
   WheelsetDescription desc = *d;
+  std::optional<PolachSetup> polach;
   if (d->kalker) {  // f11, f22, f23 from Hertz and Kalker at the static wheel load (docs/contact.md §2-§4)
     const auto& k = *d->kalker;
     const contact::ContactMaterial mat{k.young_psi, k.poisson};
@@ -166,6 +173,7 @@ Model build_wheelset(const Input& in, const CompatProfile& cp) {
     desc.f11 = lc.f11_lb;
     desc.f22 = lc.f22_lb;
     desc.f23 = lc.f23_lb_in;  // f33 stays the file's: c33 is not tabulated (docs/contact.md §3.3)
+    if (d->polach) polach = PolachSetup{h.ellipse(0.5 * d->weight_lb), c, mat.shear_modulus_psi()};
   }
   Model m;
   fill_run_fields(in, cp, m);
@@ -179,7 +187,7 @@ Model build_wheelset(const Input& in, const CompatProfile& cp) {
   m.force_names = {"FX_L", "FX_R", "FY_L", "FY_R", "MZ_SPIN", "F_FLANGE", "F_GRAV", "F_LAT_SUSP", "M_YAW_SUSP"};
   m.mass = {d->mass(), d->yaw_inertia};
   m.rotational = {0, 1};
-  m.vehicle = std::make_shared<Wheelset>(desc, std::move(geometry), v0, a);
+  m.vehicle = std::make_shared<Wheelset>(desc, std::move(geometry), v0, a, polach);
   return m;
 }
 

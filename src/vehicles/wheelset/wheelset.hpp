@@ -7,13 +7,14 @@
 //   ξy   = ẏ/V - ψ                       (both wheels)
 //   φ_L  = ψ̇/V - sin δ_L / r_L          φ_R  = ψ̇/V + sin δ_R / r_R
 //   (Fx, Fy, Mz) = LinearCreep(f11, f22, f23, f33), saturated by Johnson–Vermeulen at
-//                  μ·W/2 when μ > 0 (contact/creep.hpp)
+//                  μ·W/2 when μ > 0, or Polach's (Fx, Fy; Mz = 0) (contact/creep.hpp)
 //   m·ÿ = Fy_L + Fy_R + F_flange(y, ẏ) + F_grav(y) - ky·y - cy·ẏ
 //   I·ψ̈ = l0·(Fx_R - Fx_L) + Mz_L + Mz_R - kψ·ψ - cψ·ψ̇
 //   F_grav = (W/2)·(tan(δ_R - φ) - tan(δ_L + φ))  when the switch is on, else 0
 // Creep forces are taken in the track plane (cos δ = 1), as the linear theory does.
 
 #include <array>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -34,9 +35,17 @@ enum WheelsetForce : int {
   wheelset_forces
 };
 
+/// What Polach's law takes besides μ: the ellipse at W/2, Kalker's coefficients, G.
+struct PolachSetup {
+  contact::HertzEllipse ellipse;
+  contact::KalkerCoefficients coefficients;
+  double shear_modulus_psi = 0.0;
+};
+
 class Wheelset final : public Vehicle {
  public:
-  Wheelset(const WheelsetDescription& d, contact::ContactGeometry geometry, double v0_in_s, double a_in_s2);
+  Wheelset(const WheelsetDescription& d, contact::ContactGeometry geometry, double v0_in_s, double a_in_s2,
+           std::optional<PolachSetup> polach = std::nullopt);
 
   std::string_view name() const override { return "WHEELSET"; }
   MemoryLayout memory_layout() const override { return {}; }
@@ -71,6 +80,7 @@ class Wheelset final : public Vehicle {
   contact::LinearCreep creep_;
   contact::JohnsonVermeulen saturation_;
   contact::FlangeContact flange_;
+  std::optional<PolachSetup> polach_;
   double v0_, a_;  // V(t) = v0 + a·t, in/s, in/s²
 };
 

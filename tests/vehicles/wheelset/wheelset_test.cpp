@@ -180,6 +180,28 @@ TEST(Wheelset, KalkersCoefficientsOnTheHertzEllipse) {
   EXPECT_GT(d.f11, d.f22);  // c11 > c22 at ν > 0
   EXPECT_GT(d.f11, 1e5);    // of the order of the Wickens values, 10^5..10^6 lb
   EXPECT_LT(d.f11, 1e7);
+  // Polach's law on the same ellipse: the linear slope at small creepage, dissipative, and
+  // never above μN
+  const auto in_creep = [](std::string t, const std::string& keys) {  // keys into [creep]
+    return t.insert(t.find("[suspension]"), keys);
+  };
+  const Model pm = build_model(
+      parse_input(in_creep(text, "mu = 0.3\nsaturation = \"polach\"\n"), "w.toml", vehicle_kind_id("WHEELSET")),
+      documented());
+  const auto& pw = dynamic_cast<const vehicles::Wheelset&>(*pm.vehicle);
+  double force[vehicles::wheelset_forces];
+  const double v = mph_to_in_per_s(100.0), small[4] = {1e-6 * v, 0.0, 0.0, 0.0};  // ξy = 1e-6
+  (void)pw.forces(0.0, small, force);
+  EXPECT_NEAR(force[vehicles::fy_left], -d.f22 * 1e-6, 1e-3 * d.f22 * 1e-6);
+  const double large[4] = {0.5 * v, 0.0, 0.0, 0.0};  // ξy = 0.5
+  EXPECT_LT(pw.forces(0.0, large, force), 0.0);
+  EXPECT_LE(std::abs(force[vehicles::fy_left]), 0.3 * 1350.0);
+  EXPECT_GT(std::abs(force[vehicles::fy_left]), 0.9 * 0.3 * 1350.0);
+  EXPECT_NE(testing::error_of([&] {
+              (void)parse_input(in_creep(testing::slurp(wickens_path), "mu = 0.3\nsaturation = \"polach\"\n"),
+                                "w.toml", vehicle_kind_id("WHEELSET"));
+            }).find("polach needs kalker = true"),
+            std::string::npos);
   // f11 and f22 are not given with kalker = true
   std::string both = text;
   both.replace(both.find("kalker = true"), 13, "kalker = true\nf11 = 1e6");
