@@ -46,6 +46,7 @@
 #include "criteria_command.hpp"
 #include "report_command.hpp"
 #include "sweep_command.hpp"
+#include "curve_command.hpp"
 
 namespace fs = std::filesystem;
 
@@ -243,8 +244,9 @@ int main(int argc, char** argv) {
 
   // Only the subcommand named first has its options built, so that a run does not pay for
   // the other tables; with none named (`frate --help`, a typo) all of them are.
-  constexpr std::array<std::string_view, 10> k_subcommands{"check", "run",      "sweep",     "track", "modes",
-                                                           "fresp", "converge", "reference", "regime", "report"};
+  constexpr std::array<std::string_view, 11> k_subcommands{"check", "run",      "sweep",     "track", "modes",
+                                                           "fresp", "converge", "reference", "regime", "report",
+                                                           "curve"};
   const std::string_view first = argc > 1 ? std::string_view(argv[1]) : std::string_view();
   const bool named = std::find(k_subcommands.begin(), k_subcommands.end(), first) != k_subcommands.end();
   auto wanted = [&](std::initializer_list<std::string_view> names) {
@@ -266,6 +268,7 @@ int main(int argc, char** argv) {
   if (wanted({"modes", "fresp", "converge", "reference"})) add_linear_commands(app, sweep_exit);
   if (wanted({"regime"})) add_regime_command(app, sweep_exit);
   if (wanted({"report"})) add_report_command(app, sweep_exit);
+  if (wanted({"curve"})) add_curve_command(app, sweep_exit);
 
   // --png beside every --no-plots: a PNG (drawn by PLplot) beside each SVG picture
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))

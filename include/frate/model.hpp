@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "frate/compat.hpp"
+#include "frate/curving_load.hpp"
 #include "frate/input.hpp"
 #include "frate/rail_input.hpp"
 #include "frate/vehicle.hpp"
@@ -88,6 +89,10 @@ struct Model {
 
   std::shared_ptr<const Vehicle> vehicle;   // the physics: derivatives, statics, channels
   std::shared_ptr<const RailInput> rail;    // what the track does (SINEIN, RECSIN, PULSE, HUNT, ...)
+  /// The bodies' c.g. DOFs with their stations along the car (set by the factory), and the
+  /// curve they are on: null on straight track (frate/curving_load.hpp, docs/curving.md).
+  std::vector<BodyDof> body_dofs;
+  std::shared_ptr<const CurvingInput> curving;
 
   int n_state() const { return 2 * n_dof; }
   static int vel(int dof_k) { return 2 * dof_k; }      // y index of DOF k's velocity

@@ -83,6 +83,7 @@ struct Workspace {
   RailSample rail;                    // ZI(1..6), their rates, the creep forces on trucks B, A
   Memory next;                        // the vehicle's memory after this evaluation
   bool statics = false;               // statics: no rail input, no modal lag, sliders unloaded
+  bool statics_rail = false;          // with statics: the rail input at t all the same (static_equilibrium_at)
   // rail input cache: a pure function of t, and RK4 evaluates each t twice
   double cached_t = -1e300;
 };
@@ -99,7 +100,7 @@ void derivatives_from_forces(const Model& m, const double* y, const double* forc
 /// The rail sample at t into ws.rail (cached per t; zero in statics mode). Inline: every
 /// derivative evaluation calls it.
 inline void rail_inputs(const Model& m, double t, Workspace& ws) {
-  if (ws.statics) {
+  if (ws.statics && !ws.statics_rail) {
     ws.rail = RailSample{};
     ws.cached_t = -1e300;
   } else if (t != ws.cached_t) {
@@ -114,6 +115,11 @@ inline void rail_inputs(const Model& m, double t, Workspace& ws) {
 /// Throws NumericalError naming the worst DOF when Newton does not converge.
 State static_equilibrium(const Model& m);
 
+/// The same on the track as it is at time t: the rail input and the curving loads at t
+/// (a car standing on a spiral's twist: docs/curving.md). The memory is the sliders'
+/// unloaded one. Throws NumericalError as static_equilibrium().
+State static_equilibrium_at(const Model& m, double t);
+
 /// The frame of a static state: velocities zero, no rail input, sliders unloaded
 /// (what the static wheel loads and the linearisation start from).
 struct StaticFrame {
@@ -121,7 +127,8 @@ struct StaticFrame {
   RailSample rail;
   FrameView view() const { return {0.0, y, ydot, force, rail.zi, rail.zid}; }
 };
-StaticFrame static_frame(const Model& m, const State& s);
+/// With `with_rail`, the frame at s.t on the track as it is then (static_equilibrium_at).
+StaticFrame static_frame(const Model& m, const State& s, bool with_rail = false);
 
 /// Largest |generalized force residual| at a state with velocities zero and no
 /// excitation, lb or in.lb (mode rows scaled by the car weight's lever of 1 in).

@@ -35,6 +35,10 @@ struct TrackGeometry {
   // surface/crosslevel {surface, crosslevel, alignment, gauge}; in
   std::array<std::vector<double>, 4> columns;
   std::array<std::string, 4> names;     // their headers as written, in layout order
+  /// The optional designed-curve columns (docs/track.md §1): curvature_deg, the degree of
+  /// curve by the 100-ft chord, + right-hand; superelevation_in|mm, in, signed as crosslevel.
+  /// Empty when the file has no such column.
+  std::vector<double> curvature_deg, superelevation_in;
 
   /// The three rail inputs of a truck, per sample: left rail vertical, lateral (the track
   /// centre line's alignment), right rail vertical, in. Per rail: lateral = (left + right
@@ -64,13 +68,20 @@ TrackGeometry parse_track_geometry(std::string_view text, const std::string& fil
 /// parse_track_geometry(). Throws IoError when it cannot be read, InputError as above.
 TrackGeometry read_track_geometry(const std::string& path, const TrackReadOptions& opt = {});
 
-/// Where each column of a file goes: per file column (at most 5) its slot (-1 the
-/// distance, 0..3 layout order) and its factor to inches.
+/// Where each column of a file goes: per file column (at most 7) its slot (-1 the
+/// distance, 0..3 layout order, 4 curvature, 5 superelevation) and its factor to inches
+/// (degrees for the curvature).
+inline constexpr int k_curvature_slot = 4, k_superelevation_slot = 5;
 struct TrackColumnMap {
   int count = 0;
-  std::array<int, 5> slot{};
-  std::array<double, 5> factor{};
-  std::array<std::string, 5> header;  // as written
+  std::array<int, 7> slot{};
+  std::array<double, 7> factor{};
+  std::array<std::string, 7> header;  // as written
+  bool has_slot(int s) const {
+    for (int i = 0; i < count; ++i)
+      if (slot[static_cast<std::size_t>(i)] == s) return true;
+    return false;
+  }
   std::string distance_unit;          // "ft" or "m"
 };
 

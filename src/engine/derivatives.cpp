@@ -1,5 +1,6 @@
 // The engine's view of the physics: the model's vehicle and rail input, nothing else.
 
+#include "frate/curving_load.hpp"
 #include "frate/model.hpp"
 #include "frate/run.hpp"
 
@@ -14,6 +15,7 @@ bool Vehicle::first_step_forces(const Model&, double*) const { return false; }
 
 void derivatives(const Model& m, const Memory& mem, double t, const double* y, double* dydt, Workspace& ws) {
   m.vehicle->derivatives(m, mem, t, y, dydt, ws);
+  apply_curving(m, t, dydt);
 }
 
 void derivatives_from_forces(const Model& m, const double* y, const double* force, const double* creep,

@@ -60,8 +60,10 @@ Simulator::Simulator(const Model& model, State initial, double blowup_limit)
 
   // the evaluation at t0 (k1 of the first step), with the vehicle's first-step force array
   evaluate_accepted(s_.t);
-  if (m_.vehicle->first_step_forces(m_, ws_.force.data()))
+  if (m_.vehicle->first_step_forces(m_, ws_.force.data())) {
     m_.vehicle->rates_from_forces(m_, s_.y.data(), ws_.force.data(), ws_.rail.creep.data(), k1_.data());
+    apply_curving(m_, s_.t, k1_.data());
+  }
   // a spring already separated at the start is listed at the first step
   for (std::size_t j = 0; j < sep_springs_.size(); ++j) prev_force_[j] = 1.0;
   check_blowup();
@@ -69,6 +71,7 @@ Simulator::Simulator(const Model& model, State initial, double blowup_limit)
 
 void Simulator::evaluate_accepted(double t) {
   m_.vehicle->derivatives(m_, eval_mem_, t, s_.y.data(), k1_.data(), ws_);
+  apply_curving(m_, t, k1_.data());
   // commit: the memory of the accepted state (its stage slots: this evaluation's)
   s_.memory.slot = ws_.next.slot;  // same size: no allocation
   eval_mem_.slot = s_.memory.slot;
@@ -117,6 +120,7 @@ bool Simulator::step() {
   // the stages see the committed memory; its stage slots (the 1981 modal lag) advance per evaluation
   auto sys = [this](double t, const double* y, double* dydt) {
     m_.vehicle->derivatives(m_, eval_mem_, t, y, dydt, ws_);
+    apply_curving(m_, t, dydt);
     eval_mem_.advance_stage(ws_.next, layout_);
   };
   rk4_.step_from(sys, t0, s_.y.data(), h, k1_.data());

@@ -26,14 +26,14 @@ constexpr double newton_accept = 1e-9;          // residual accepted after the l
 constexpr double jacobian_relative_step = 1e-6; // central differences, of max(1, |u|) in or rad
 
 /// Generalized-force residual (mass·acceleration per DOF) at displacements u, velocities 0.
-void residual(const Model& m, const std::vector<double>& u, const Memory& unloaded, Workspace& ws,
+void residual(const Model& m, double t, const std::vector<double>& u, const Memory& unloaded, Workspace& ws,
               std::vector<double>& y, std::vector<double>& dydt, Eigen::VectorXd& r) {
   const int n = m.n_dof;
   for (int k = 0; k < n; ++k) {
     y[2 * k] = 0.0;
     y[2 * k + 1] = u[k];
   }
-  derivatives(m, unloaded, 0.0, y.data(), dydt.data(), ws);
+  derivatives(m, unloaded, t, y.data(), dydt.data(), ws);
   for (int k = 0; k < n; ++k) r[k] = m.mass[k] * dydt[2 * k];
 }
 
@@ -50,20 +50,23 @@ double static_residual(const Model& m, const State& s) {
   return r;
 }
 
-StaticFrame static_frame(const Model& m, const State& s) {
+StaticFrame static_frame(const Model& m, const State& s, bool with_rail) {
   Workspace ws(m);
   ws.statics = true;
+  ws.statics_rail = with_rail;
   StaticFrame f;
   f.y = s.y;
   for (int k = 0; k < m.n_dof; ++k) f.y[2 * k] = 0.0;
   f.ydot.assign(f.y.size(), 0.0);
-  derivatives(m, s.memory, 0.0, f.y.data(), f.ydot.data(), ws);
+  derivatives(m, s.memory, with_rail ? s.t : 0.0, f.y.data(), f.ydot.data(), ws);
   f.force = ws.force;
   f.rail = ws.rail;
   return f;
 }
 
-State static_equilibrium(const Model& m) {
+namespace {
+
+State solve_statics(const Model& m, double t, bool with_rail) {
   State s = m.vehicle->closed_form_statics(m);
   const Memory unloaded(m.vehicle->memory_layout());  // statics: the sliders' memory is unused
   s.memory.slot.resize(unloaded.slot.size(), 0.0);
@@ -73,6 +76,7 @@ State static_equilibrium(const Model& m) {
   const int n = m.n_dof;
   Workspace ws(m);
   ws.statics = true;
+  ws.statics_rail = with_rail;
   std::vector<double> u(n), y(m.n_state()), dydt(m.n_state());
   for (int k = 0; k < n; ++k) u[k] = s.y[2 * k + 1];
   Eigen::VectorXd r(n), rp(n), rm(n);
@@ -80,7 +84,7 @@ State static_equilibrium(const Model& m) {
   const double weight = m.vehicle->static_weight(m);
   bool converged = false;
   for (int it = 0; it < newton_max_iterations; ++it) {
-    residual(m, u, unloaded, ws, y, dydt, r);
+    residual(m, t, u, unloaded, ws, y, dydt, r);
     if (r.cwiseAbs().maxCoeff() < newton_tolerance * weight) {
       converged = true;
       break;
@@ -89,9 +93,9 @@ State static_equilibrium(const Model& m) {
       const double h = jacobian_relative_step * std::max(1.0, std::abs(u[j]));
       const double u0 = u[j];
       u[j] = u0 + h;
-      residual(m, u, unloaded, ws, y, dydt, rp);
+      residual(m, t, u, unloaded, ws, y, dydt, rp);
       u[j] = u0 - h;
-      residual(m, u, unloaded, ws, y, dydt, rm);
+      residual(m, t, u, unloaded, ws, y, dydt, rm);
       u[j] = u0;
       jac.col(j) = (rp - rm) / (2.0 * h);
     }
@@ -99,7 +103,7 @@ State static_equilibrium(const Model& m) {
     for (int k = 0; k < n; ++k) u[k] += du[k];
   }
   if (!converged) {
-    residual(m, u, unloaded, ws, y, dydt, r);
+    residual(m, t, u, unloaded, ws, y, dydt, r);
     Eigen::Index worst = 0;
     const double rmax = r.cwiseAbs().maxCoeff(&worst);
     if (!(rmax < newton_accept * weight)) {
@@ -113,10 +117,17 @@ State static_equilibrium(const Model& m) {
   }
   for (int k = 0; k < n; ++k) s.y[2 * k + 1] = u[k];
   // sliders unloaded at the static state
-  residual(m, u, unloaded, ws, y, dydt, r);
+  residual(m, t, u, unloaded, ws, y, dydt, r);
   s.memory = ws.next;
   m.vehicle->lag_free(m, s.y.data(), s.memory);
+  s.t = t;
   return s;
 }
+
+}  // namespace
+
+State static_equilibrium(const Model& m) { return solve_statics(m, 0.0, false); }
+
+State static_equilibrium_at(const Model& m, double t) { return solve_statics(m, t, true); }
 
 }  // namespace frate

@@ -4,6 +4,7 @@
 #include "frate/channels.hpp"
 #include "frate/compat.hpp"
 #include "frate/model.hpp"
+#include "frate/track_curves.hpp"
 #include "frate/vehicle_registry.hpp"
 #include "rail/factory.hpp"
 
@@ -15,11 +16,24 @@ Model build_model(const Input& in, const CompatProfile& cp, std::shared_ptr<cons
   const rail::TrainSpeed v = rail::implied_speed(in.excit);
   m.speed_ft_per_s = v.v0_ft_per_s;
   m.accel_ft_per_s2 = v.accel_ft_per_s2;
+  // the bodies' stations for curving loads: FRATX1's ladings at DLAD on the carbody; FRATF1's
+  // trailers as its builder counts them (NMAS 5: one, 7: two), their ladings at the carbody's
+  std::vector<double> lading_station;
+  int n_trailers = 0;
+  if (m.dof.x_body[0] < 0) {
+    for (int i = 0; i < m.n_lading && static_cast<std::size_t>(i) < in.vehic.dlad.size(); ++i)
+      lading_station.push_back(in.vehic.dlad[static_cast<std::size_t>(i)]);
+  } else {
+    n_trailers = in.vehic.nmas >= 7 ? 2 : in.vehic.nmas >= 5 ? 1 : 0;
+  }
+  m.body_dofs = body_dofs(m, 0.5 * in.vehic.l, lading_station, n_trailers);
   return m;
 }
 
 Model build_model(const Input& in, const CompatProfile& cp) {
-  return build_model(in, cp, rail::make_rail_input(in, cp.g_in_per_s2(), cp.deg_per_rad()));
+  Model m = build_model(in, cp, rail::make_rail_input(in, cp.g_in_per_s2(), cp.deg_per_rad()));
+  if (!in.excit.track.empty()) put_on_track_file_curves(m);  // a track file's curves (docs/curving.md §4)
+  return m;
 }
 
 std::span<const Channel> vehicle_channels(Program program) { return vehicle_kind(program).channels(); }

@@ -22,6 +22,7 @@
 #include "frate/spectra.hpp"
 #include "frate/streaming.hpp"
 #include "frate/track_geometry.hpp"
+#include "frate/track_curves.hpp"
 #include "frate/vehicle_registry.hpp"
 #include "frate/version.hpp"
 
@@ -49,7 +50,8 @@ std::string command_listing_head(const Input& input, Fidelity fid) {
   std::string head = input_listing(input, mode_line(fid));
   if (!input.excit.track.empty()) {
     // one streaming pass: the file is valid and covers the run; its statistics
-    head += track_listing(make_geometry_rail_input(input)->summary()) + "\n";
+    if (!is_alignment_track(input)) head += track_listing(make_geometry_rail_input(input)->summary()) + "\n";
+    if (const auto curves = track_file_curves(input)) head += curves->describe();  // the curves it found
   }
   return head;
 }

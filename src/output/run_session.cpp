@@ -97,7 +97,9 @@ const std::vector<std::string>& frate_output_names() {
       "report.md", "regime.csv", "regime.json", "margin_*.png", "margin_*.svg",
       // modes, fresp, converge
       "modes.json", "modes", "fresp_*.csv", "fresp_*.png", "fresp_*.svg", "converge.csv", "converge.png",
-      "converge.svg", "events.csv"};
+      "converge.svg", "events.csv",
+      // curve
+      "curve.txt", "curve.csv"};
   return names;
 }
 

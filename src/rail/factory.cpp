@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "frate/errors.hpp"
+#include "frate/track_curves.hpp"
 #include "frate/track_geometry.hpp"
 #include "rail/factory.hpp"
 #include "rail/sources.hpp"
@@ -40,7 +41,8 @@ std::shared_ptr<const RailInput> make_rail_input(const Input& in, double g, doub
   const Excit& e = in.excit;
   std::vector<std::shared_ptr<const RailInput>> parts;
   if (!e.track.empty()) {  // a track geometry file (docs/track.md) replaces the 1981 rail inputs
-    parts.push_back(make_track_rail_input(in));
+    // (a designed alignment has no irregularities: its cross-level is the model factory's CantRailInput)
+    if (!is_alignment_track(in)) parts.push_back(make_track_rail_input(in));
   } else if (e.sinein || e.recsin) {  // SINEIN takes precedence
     PeriodicInput::Params p;
     p.wave = e.sinein ? PeriodicInput::Wave::sine : PeriodicInput::Wave::rectified_sine;

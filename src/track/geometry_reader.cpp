@@ -82,7 +82,7 @@ struct Known {
   TrackGeometry::Layout layout;
   int slot;  // place in layout order; -1: the distance
 };
-constexpr std::array<Known, 9> known{{
+constexpr std::array<Known, 11> known{{
     {"distance", TrackGeometry::Layout::per_rail, -1},
     {"left_vertical", TrackGeometry::Layout::per_rail, 0},
     {"right_vertical", TrackGeometry::Layout::per_rail, 1},
@@ -92,11 +92,15 @@ constexpr std::array<Known, 9> known{{
     {"crosslevel", TrackGeometry::Layout::surface_crosslevel, 1},
     {"alignment", TrackGeometry::Layout::surface_crosslevel, 2},
     {"gauge", TrackGeometry::Layout::surface_crosslevel, 3},
+    // the designed curve, beside either layout
+    {"curvature", TrackGeometry::Layout::per_rail, k_curvature_slot},
+    {"superelevation", TrackGeometry::Layout::per_rail, k_superelevation_slot},
 }};
 
 constexpr std::string_view layouts_text =
     "the columns are distance_ft|m and either left_vertical, right_vertical, left_alignment, right_alignment "
-    "or surface, crosslevel, alignment, gauge, each _in|mm (docs/track.md)";
+    "or surface, crosslevel, alignment, gauge, each _in|mm, and optionally curvature_deg and superelevation_in|mm "
+    "(docs/track.md)";
 
 // a number as the C locale writes it; nullopt when the field is not one
 std::optional<double> number(std::string_view s) {
@@ -128,10 +132,10 @@ bool skip_line(std::string_view line, const std::string& file, int line_no) {
 
 void parse_header(std::string_view line, const std::string& file, int line_no, TrackColumnMap& map,
                   std::string& distance_name, std::array<std::string, 4>& names, TrackGeometry::Layout& layout_out) {
-  std::array<Field, 6> fields;
+  std::array<Field, 8> fields;
   const std::size_t n = split(line, fields);
   std::optional<TrackGeometry::Layout> layout;
-  std::array<bool, 4> filled{};
+  std::array<bool, 6> filled{};
   bool distance = false;
   map = TrackColumnMap{};
   for (std::size_t c = 0; c < std::min<std::size_t>(n, fields.size()); ++c) {
@@ -144,7 +148,7 @@ void parse_header(std::string_view line, const std::string& file, int line_no, T
     if (std::any_of(known.begin(), known.end(), [&](const Known& x) { return x.name == cell; }))
       throw fail(file, line_no, f.column, f.text,
                  fmt::format("column '{}' has no unit: write {}_{}", f.text, cell,
-                             cell == "distance" ? "ft or _m" : "in or _mm"));
+                             cell == "distance" ? "ft or _m" : cell == "curvature" ? "deg" : "in or _mm"));
     const auto k = std::find_if(known.begin(), known.end(), [&](const Known& x) { return x.name == name; });
     if (k == known.end())
       throw fail(file, line_no, f.column, f.text, fmt::format("unknown column '{}': {}", f.text, layouts_text));
@@ -159,31 +163,41 @@ void parse_header(std::string_view line, const std::string& file, int line_no, T
       distance = true;
       map.distance_unit = unit;
       distance_name = std::string(f.text);
+    } else if (k->slot == k_curvature_slot) {
+      if (unit != "deg")
+        throw fail(file, line_no, f.column, f.text,
+                   fmt::format("unknown unit '{}' in column '{}': curvature is in deg (the degree of curve, "
+                               "100-ft chord)", unit, f.text));
+      factor = 1.0;
+      if (filled[k_curvature_slot]) throw fail(file, line_no, f.column, f.text, "column 'curvature' appears twice");
+      filled[k_curvature_slot] = true;
     } else {
       if (unit == "in") factor = 1.0;
       else if (unit == "mm") factor = in_per_mm;
       else
         throw fail(file, line_no, f.column, f.text,
                    fmt::format("unknown unit '{}' in column '{}': geometry is in in or mm", unit, f.text));
-      if (layout && *layout != k->layout)
-        throw fail(file, line_no, f.column, f.text, fmt::format("column '{}' mixes the two layouts: {}", f.text, layouts_text));
-      layout = k->layout;
+      if (k->slot < 4) {
+        if (layout && *layout != k->layout)
+          throw fail(file, line_no, f.column, f.text, fmt::format("column '{}' mixes the two layouts: {}", f.text, layouts_text));
+        layout = k->layout;
+      }
       auto& done = filled[static_cast<std::size_t>(k->slot)];
       if (done) throw fail(file, line_no, f.column, f.text, fmt::format("column '{}' appears twice", name));
       done = true;
-      names[static_cast<std::size_t>(k->slot)] = std::string(f.text);
+      if (k->slot < 4) names[static_cast<std::size_t>(k->slot)] = std::string(f.text);
     }
-    // five known, distinct columns at most: a sixth has been refused above as a repeat
+    // seven known, distinct columns at most: an eighth has been refused above as a repeat
     const auto i = static_cast<std::size_t>(map.count++);
     map.slot[i] = k->slot;
     map.factor[i] = factor;
     map.header[i] = std::string(f.text);
   }
   if (!distance) throw fail(file, line_no, 1, "", fmt::format("the header has no distance column: {}", layouts_text));
-  if (!layout || std::find(filled.begin(), filled.end(), false) != filled.end()) {
+  if (!layout || std::find(filled.begin(), filled.begin() + 4, false) != filled.begin() + 4) {
     std::string missing;
     for (const Known& k : known) {
-      if (k.slot < 0 || (layout && k.layout != *layout) || (!layout && k.layout != TrackGeometry::Layout::per_rail)) continue;
+      if (k.slot < 0 || k.slot >= 4 || (layout && k.layout != *layout) || (!layout && k.layout != TrackGeometry::Layout::per_rail)) continue;
       if (!filled[static_cast<std::size_t>(k.slot)]) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", k.name);
     }
     throw fail(file, line_no, 1, "", fmt::format("the header lacks {}: {}", missing, layouts_text));
@@ -193,7 +207,7 @@ void parse_header(std::string_view line, const std::string& file, int line_no, T
 
 void parse_row(std::string_view line, const std::string& file, int line_no, const TrackColumnMap& map,
                double prev_s_in, int prev_line, Row& row) {
-  std::array<Field, 6> fields;
+  std::array<Field, 8> fields;
   const std::size_t n = split(line, fields);
   const auto cols = static_cast<std::size_t>(map.count);
   if (n != cols)
@@ -216,6 +230,9 @@ void parse_row(std::string_view line, const std::string& file, int line_no, cons
                              map.slot[c] < 0 ? "distances" : "offsets",
                              (map.slot[c] < 0 ? k_max_track_distance_in : k_max_track_value_in) / map.factor[c],
                              map.slot[c] < 0 ? map.distance_unit : (map.factor[c] == 1.0 ? "in" : "mm")));
+    if (map.slot[c] == k_curvature_slot && !(std::fabs(v) < 180.0))
+      throw fail(file, line_no, f.column, map.header[c],
+                 fmt::format("'{}' is not a degree of curve (|D| < 180 deg)", f.text));
     if (map.slot[c] < 0) {
       if (prev_line >= 0 && !(v > prev_s_in))
         throw fail(file, line_no, f.column, map.header[c],
@@ -487,10 +504,16 @@ TrackGeometry collect(const std::string& file, const TrackReadOptions& opt, Next
   const TrackSummary s = track::pass(file, opt, next, [&](const track::Row& r, int) {
     rows.s_in.push_back(r.s_in);
     for (std::size_t c = 0; c < 4; ++c) rows.columns[c].push_back(r.v[c]);
+    rows.curvature_deg.push_back(r.v[k_curvature_slot]);
+    rows.superelevation_in.push_back(r.v[k_superelevation_slot]);
   });
   TrackGeometry out = geometry_of(s);
   out.s_in = std::move(rows.s_in);
   out.columns = std::move(rows.columns);
+  if (s.map.has_slot(k_curvature_slot) || s.map.has_slot(k_superelevation_slot)) {
+    out.curvature_deg = std::move(rows.curvature_deg);
+    out.superelevation_in = std::move(rows.superelevation_in);
+  }
   return out;
 }
 

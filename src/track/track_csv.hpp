@@ -14,10 +14,11 @@
 
 namespace frate::track {
 
-/// One parsed row: distance and the four layout columns, in.
+/// One parsed row: distance and the four layout columns, in; then the optional designed
+/// curvature (degree of curve, + right-hand) and superelevation (in), 0 when absent.
 struct Row {
   double s_in = 0.0;
-  std::array<double, 4> v{};  // layout order (TrackColumnMap)
+  std::array<double, 6> v{};  // layout order (TrackColumnMap), then k_curvature_slot, k_superelevation_slot
 };
 
 /// The header row: parses it into `map` (throws InputError naming file, line, column).

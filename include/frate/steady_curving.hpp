@@ -1,0 +1,79 @@
+#pragma once
+// Steady curving of the lumped-truck cars (docs/curving.md): the car on a curve of constant
+// radius and cant at constant speed, as the static solve (statics.cpp) of the car in the
+// curving frame (frate/curving_load.hpp), and the 49 CFR 213.57 wheel-unloading check.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "frate/model.hpp"
+
+namespace frate {
+
+/// One steady curve: radius (ft, > 0), the hand it turns (+1 right, −1 left), the cant of
+/// the outer rail above the inner (in, 0 ≤ E < G) and the speed (mph, ≥ 0).
+struct SteadyCurve {
+  double radius_ft = 0.0;
+  int hand = 1;
+  double cant_in = 0.0;
+  double speed_mph = 0.0;
+};
+
+/// A truck's loads on a steady curve (forces on the truck from the rails, lb).
+struct TruckCurving {
+  double wheel_left_lb = 0.0, wheel_right_lb = 0.0;  // F1, F3 (F7, F9): each side's vertical load
+  double static_left_lb = 0.0, static_right_lb = 0.0; // the same on level tangent track
+  double lateral_lb = 0.0;  // F2 (F8): the lumped wheel/rail lateral force, + toward the right rail
+  /// |F2| / (F1 + F3): the truck's lateral over its vertical load (the lumped truck has one
+  /// lateral spring for its wheels: docs/curving.md §3).
+  double l_over_v_truck = 0.0;
+  /// |F2| / the outer side's vertical load: the side L/V if the whole lateral force is on
+  /// the outer rail (an upper bound on the lumped model's outer-side L/V).
+  double l_over_v_outer = 0.0;
+  /// The smaller of left/static_left and right/static_right.
+  double min_fraction() const;
+};
+
+struct SteadyCurveResult {
+  SteadyCurve curve;
+  double speed_ft_per_s = 0.0;
+  double cant_deficiency_in = 0.0;      // curving::cant_deficiency_in (213.57's small-angle form)
+  double unbalanced_g = 0.0;            // (V²/R)cos θ − g sin θ, in g: + outward
+  double carbody_roll_rad = 0.0;        // PHI3 relative to the track plane, + right side up
+  double carbody_lateral_g = 0.0;       // the lateral acceleration in carbody axes, in g, + outward
+  TruckCurving truck[2];                // B, A
+  double lateral_sum_lb = 0.0;          // ΣF2, + toward the centre of the curve
+  double vertical_sum_lb = 0.0;         // Σ(F1 + F3)
+  double mass = 0.0;                    // the car's total mass, lb.s²/in (the body DOFs')
+  /// The smallest wheel load as a fraction of its static load, over both trucks.
+  double min_wheel_fraction() const;
+};
+
+/// The steady state on curve `c`: the model (built on straight track) with a steady curving
+/// input, solved by static_equilibrium(). Throws NumericalError when it has none (the car
+/// overturns), InputError for a curve out of range (named by its option: --radius-ft,
+/// --cant-in, --speed-mph).
+SteadyCurveResult steady_curving(const Model& straight, const SteadyCurve& c);
+
+/// The 213.57 check on a curve of radius R and cant E: the largest cant deficiency E_u at
+/// which no wheel load is below `fraction` (0.6) of its static load, by bisection to
+/// `tolerance_in`, and the speeds it allows.
+struct UnloadingLimit {
+  double cant_deficiency_in = 0.0;  // E_u at the limit
+  double speed_mph = 0.0;           // the speed at which the curve runs at that E_u (physics)
+  double cfr_vmax_mph = 0.0;        // 213.57(b)'s V_max with that E_u (the 0.0007 constant)
+  bool above_search = false;        // no unloading to `fraction` up to max_search_in: E_u ≥ that
+  bool below_zero = false;          // already below `fraction` at E_u = 0 (no limit above it)
+  SteadyCurveResult at_limit;       // the steady state at the limit
+  static constexpr double max_search_in = 24.0;
+};
+UnloadingLimit unloading_limit(const Model& straight, double radius_ft, int hand, double cant_in,
+                               double fraction = 0.6, double tolerance_in = 0.001);
+
+/// The results as CSV (a header line, one line per result) and as the short report.
+std::string steady_curving_csv(const std::vector<SteadyCurveResult>& r);
+std::string steady_curving_report(const std::string& vehicle, const std::vector<SteadyCurveResult>& r,
+                                  const UnloadingLimit& limit);
+
+}  // namespace frate
