@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -50,6 +51,11 @@ struct RegimeArgs {
   bool force = false;
   bool no_plots = false;  // --no-plots
   bool report = false;    // --report: report.html
+  // spiral, curving (docs/curving.md §5)
+  frate::RegimeSpec curve;
+  std::optional<double> degree;
+  std::string hand = "right";
+  std::string deficiencies = "0:4:0.5";
 };
 
 int cmd_regime(const RegimeArgs& a) {
@@ -58,6 +64,18 @@ int cmd_regime(const RegimeArgs& a) {
     spec.regime = frate::parse_regime(a.regime);
     spec.speeds_mph = frate::parse_range(a.speeds);
     spec.depth_in = a.depth_in;
+    if (spec.regime == frate::Regime::spiral || spec.regime == frate::Regime::curving) {
+      spec.spiral_ft = a.curve.spiral_ft;
+      spec.radius_ft = a.degree ? frate::curving::radius_from_degree_ft(*a.degree) : a.curve.radius_ft;
+      spec.cant_in = a.curve.cant_in;
+      spec.curve_ft = a.curve.curve_ft;
+      spec.hand = a.hand == "left" ? -1 : 1;
+      (void)frate::regime_alignment(spec);  // the route's own checks (a cant of G or more, ...)
+      if (spec.regime == frate::Regime::curving) {
+        spec.deficiencies_in = frate::parse_range(a.deficiencies);
+        spec.speeds_mph = frate::curving_regime_speeds(spec);
+      }
+    }
     spec.fidelity = frate::cli::fidelity_option(a.compat);
     for (double v : spec.speeds_mph)
       if (!(v > 0.0)) throw frate::InputError({"", 0, 0, "", "--speeds"}, fmt::format("speed {} is not positive", v));
@@ -104,17 +122,37 @@ int cmd_regime(const RegimeArgs& a) {
 void add_regime_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RegimeArgs>();
   auto* cmd = app.add_subcommand("regime",
-                                 "run a standard regime (twist-roll, pitch-bounce, yaw-sway) across speeds, judge "
+                                 "run a standard regime (twist-roll, pitch-bounce, yaw-sway, spiral, curving) across "
+                                 "speeds, judge "
                                  "each run by a criteria set and write report.md");
-  cmd->add_option("regime", args->regime, "twist-roll, pitch-bounce or yaw-sway")
+  cmd->add_option("regime", args->regime, "twist-roll, pitch-bounce, yaw-sway, spiral or curving")
       ->required()
-      ->check(CLI::IsMember({"twist-roll", "pitch-bounce", "yaw-sway"}));
+      ->check(CLI::IsMember({"twist-roll", "pitch-bounce", "yaw-sway", "spiral", "curving"}));
   cmd->add_option("deck", args->deck, "base namelist deck")->required()->check(CLI::ExistingFile);
   cmd->add_option("--speeds", args->speeds, "speeds, mph, start:stop:step")->capture_default_str();
   cmd->add_option("--depth", args->depth_in, "joint depth DIN, in, peak-to-peak of the rectified sine")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--criteria", args->criteria, "criteria set name or file")->capture_default_str();
+  // spiral and curving: the route (docs/curving.md §5)
+  cmd->add_option("--spiral-ft", args->curve.spiral_ft, "spiral, curving: each spiral's length, ft")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  auto* radius = cmd->add_option("--radius-ft", args->curve.radius_ft, "spiral, curving: the curve's radius, ft")
+                     ->check(CLI::PositiveNumber)
+                     ->capture_default_str();
+  cmd->add_option("--degree", args->degree, "spiral, curving: the curve's degree (100-ft chord), instead of --radius-ft")
+      ->check(CLI::Range(0.001, 179.0))
+      ->excludes(radius);
+  cmd->add_option("--cant-in", args->curve.cant_in, "spiral, curving: the curve's superelevation, in")
+      ->capture_default_str();
+  cmd->add_option("--curve-ft", args->curve.curve_ft, "spiral, curving: the body of the curve, ft")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--hand", args->hand, "spiral, curving: right or left")->check(CLI::IsMember({"left", "right"}));
+  cmd->add_option("--deficiencies", args->deficiencies,
+                  "curving: cant deficiencies, in, start:stop:step (the speeds follow; --speeds is not used)")
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "folder for report.md, regime.csv and the pictures (default regime-NAME)");
   cmd->add_option("--compat", args->compat, "1981: the 1981 program's quirks")->check(CLI::IsMember({"1981"}));
   cmd->add_option("--jobs,-j", args->jobs, "worker threads; default: the hardware concurrency")

@@ -6,6 +6,9 @@
 //   twist-roll    staggered 39-ft joints, vertical inputs (AMP 1,0,1,1,0,1)
 //   pitch-bounce  square 39-ft joints, vertical inputs
 //   yaw-sway      a lateral cusp at each joint (AMP 0,1,0,0,1,0), the A truck L later
+//   spiral        tangent, entry spiral, curve, exit spiral, tangent (docs/curving.md §5):
+//                 each speed runs the car through the designed alignment
+//   curving       the same route, its speeds those of a range of cant deficiency on the curve
 //
 // The depth is the rectified sine's peak-to-peak, DIN (Section 6.3: ZI = AMP·DIN·(|sin| - 0.5)).
 // RECSIN and not a track geometry file: for one periodic joint shape RECSIN is the exact
@@ -18,13 +21,14 @@
 #include <string_view>
 #include <vector>
 
+#include "frate/alignment.hpp"
 #include "frate/compat.hpp"
 #include "frate/criteria.hpp"
 #include "frate/input.hpp"
 
 namespace frate {
 
-enum class Regime { twist_roll, pitch_bounce, yaw_sway };
+enum class Regime { twist_roll, pitch_bounce, yaw_sway, spiral, curving };
 
 std::string_view regime_name(Regime r);  // "twist-roll" ...
 /// Throws InputError for an unknown name.
@@ -36,10 +40,26 @@ struct RegimeSpec {
   double depth_in = 0.75;          // DIN, in; frate's default
   double rail_length_ft = 39.0;
   Fidelity fidelity = Fidelity::documented;
+  // spiral and curving (frate's defaults, docs/curving.md §5)
+  double spiral_ft = 300.0;     // each spiral's length
+  double radius_ft = 1146.28;   // the curve's radius (5 deg)
+  double cant_in = 4.0;         // its superelevation, the outer rail above the inner
+  int hand = 1;                 // +1 right-hand, -1 left-hand
+  double curve_ft = 500.0;      // the body of the curve
+  double tangent_ft = 100.0;    // the tangents before and after
+  std::vector<double> deficiencies_in;  // curving: the cant deficiencies the speeds stand for
 };
 
+/// The route of a spiral or curving regime (spec's tangents, spirals and curve).
+Alignment regime_alignment(const RegimeSpec& spec);
+/// The speeds of a curving regime: the curve's speed at each cant deficiency, mph.
+std::vector<double> curving_regime_speeds(const RegimeSpec& spec);
+
 /// The deck of one speed: SINEIN off, RECSIN on, FQ and PHAS from the track, AMP and DIN
-/// from the regime. Validated; throws InputError, also when the joints' frequency FQ is
+/// from the regime. Spiral and curving: no rail input of the deck's, TSPEED the speed and
+/// STOPTM the time the car takes from the first tangent to the last (its rear truck 10 ft
+/// into the first tangent at t = 0, onto the last at the end); the route is put on the model
+/// by run_regime. Validated; throws InputError, also when the joints' frequency FQ is
 /// not below the step's Nyquist frequency 1/(2·DELTAT) (the step would alias the input).
 Input regime_input(const Input& base, const RegimeSpec& spec, double speed_mph);
 

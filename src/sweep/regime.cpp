@@ -18,6 +18,7 @@
 #include "frate/run_criteria.hpp"
 #include "frate/sweep.hpp"
 #include "frate/track.hpp"
+#include "frate/track_curves.hpp"
 #include "frate/variables.hpp"
 
 namespace fs = std::filesystem;
@@ -43,6 +44,8 @@ std::string_view regime_name(Regime r) {
     case Regime::twist_roll: return "twist-roll";
     case Regime::pitch_bounce: return "pitch-bounce";
     case Regime::yaw_sway: return "yaw-sway";
+    case Regime::spiral: return "spiral";
+    case Regime::curving: return "curving";
   }
   return "twist-roll";
 }
@@ -53,11 +56,57 @@ Regime parse_regime(std::string_view name) {
   if (s == "twist-roll" || s == "twist_roll") return Regime::twist_roll;
   if (s == "pitch-bounce" || s == "pitch_bounce") return Regime::pitch_bounce;
   if (s == "yaw-sway" || s == "yaw_sway") return Regime::yaw_sway;
+  if (s == "spiral") return Regime::spiral;
+  if (s == "curving") return Regime::curving;
   throw InputError({"", 0, 0, "", "regime"},
-                   fmt::format("unknown regime \"{}\" (twist-roll, pitch-bounce, yaw-sway)", name));
+                   fmt::format("unknown regime \"{}\" (twist-roll, pitch-bounce, yaw-sway, spiral, curving)", name));
+}
+
+namespace {
+
+bool on_curves(Regime r) { return r == Regime::spiral || r == Regime::curving; }
+constexpr double k_rear_start_ft = 10.0;  // the rear truck into the first tangent at t = 0
+
+double route_ft(const RegimeSpec& spec) { return 2.0 * spec.tangent_ft + 2.0 * spec.spiral_ft + spec.curve_ft; }
+
+}  // namespace
+
+Alignment regime_alignment(const RegimeSpec& spec) {
+  using K = AlignmentElement::Kind;
+  const auto hand = spec.hand >= 0 ? AlignmentElement::Hand::right : AlignmentElement::Hand::left;
+  std::vector<AlignmentElement> e = {{K::tangent, spec.tangent_ft}, {K::spiral, spec.spiral_ft},
+                                     {K::curve, spec.curve_ft, spec.radius_ft, hand, spec.cant_in},
+                                     {K::spiral, spec.spiral_ft}, {K::tangent, spec.tangent_ft}};
+  return Alignment(std::move(e), fmt::format("the {} regime's route", regime_name(spec.regime)));
+}
+
+std::vector<double> curving_regime_speeds(const RegimeSpec& spec) {
+  std::vector<double> v;
+  for (double eu : spec.deficiencies_in) {
+    const double ft_s = curving::curve_speed_ft_per_s(spec.radius_ft, spec.cant_in, eu);
+    if (!(ft_s > 0.0))
+      throw InputError({"", 0, 0, "", "--deficiencies"},
+                       fmt::format("a cant deficiency of {:g} in on a {:g} in cant gives no speed (E + E_u <= 0)", eu,
+                                   spec.cant_in));
+    v.push_back(ft_s / curving::ft_per_s_per_mph);
+  }
+  return v;
 }
 
 Input regime_input(const Input& base, const RegimeSpec& spec, double speed_mph) {
+  if (on_curves(spec.regime)) {
+    Input in = base;
+    Excit& e = in.excit;
+    e.sinein = e.recsin = e.pulse = e.hunt = false;
+    e.track.clear();
+    e.tspeed = speed_mph;
+    e.taccel = 0.0;
+    // from the rear truck 10 ft into the first tangent to the same 10 ft into the last one
+    const double run_ft = route_ft(spec) - spec.tangent_ft;
+    in.contrl.stoptm = run_ft / (speed_mph * curving::ft_per_s_per_mph);
+    validate(in);
+    return in;
+  }
   Input in = base;
   JointedTrack track;
   track.speed_mph = speed_mph;
@@ -165,7 +214,10 @@ RegimeResult run_regime(const Input& base, const std::string& deck_name, const R
   const CaseRunner runner = [&](const Case& c) -> std::vector<double> {
     if (cancel && cancel->load()) throw Error("not run: the command was interrupted");
     const Input in = regime_input(base, spec, c.values[0]);
-    const Model model = build_model(in, profile);
+    Model model = build_model(in, profile);
+    if (on_curves(spec.regime))
+      put_on_curves(model, std::make_shared<AlignmentPath>(regime_alignment(spec)),
+                    k_rear_start_ft + 0.5 * in.vehic.l / 12.0, true);
     const criteria::CriteriaReport rep = criteria::evaluate_run(set, model, mph_to_ft_per_s(c.values[0]));
     std::vector<double> v(3 * nc, k_nan);
     for (std::size_t k = 0; k < nc && k < rep.results.size(); ++k) {
@@ -262,6 +314,21 @@ std::string write_regime_report(const RegimeResult& r, const std::string& dir, b
     md += "**Interrupted:** the speeds not run are listed as failed below; the rest are whole.\n\n";
   if (!pictures_missing.empty()) md += fmt::format("**Pictures left out:** {}\n\n", pictures_missing);
   md += fmt::format("Criteria set **{}**: {}  \nSource: {}\n\n", r.set.name, r.set.title, r.set.source);
+  if (on_curves(r.spec.regime))
+    md += fmt::format("Route: {:g} ft tangent, {:g} ft spiral, a {}-hand curve of R = {:g} ft ({:.3f} deg) with {:g} in "
+                      "of cant for {:g} ft, {:g} ft spiral, {:g} ft tangent (a designed alignment, docs/curving.md; "
+                      "no irregularities); the car from its rear truck {:g} ft into the first tangent to as far into "
+                      "the last, at constant speed; speeds {:g} to {:g} mph ({} runs){}. The route's defaults are "
+                      "frate's, not taken from a standard.\n\n",
+                      r.spec.tangent_ft, r.spec.spiral_ft, r.spec.hand >= 0 ? "right" : "left", r.spec.radius_ft,
+                      curving::degree_from_radius(r.spec.radius_ft), r.spec.cant_in, r.spec.curve_ft, r.spec.spiral_ft,
+                      r.spec.tangent_ft, k_rear_start_ft, r.spec.speeds_mph.empty() ? 0.0 : r.spec.speeds_mph.front(),
+                      r.spec.speeds_mph.empty() ? 0.0 : r.spec.speeds_mph.back(), r.cases.size(),
+                      r.spec.deficiencies_in.empty()
+                          ? std::string()
+                          : fmt::format(", the curve's speeds at cant deficiencies {:g} to {:g} in",
+                                        r.spec.deficiencies_in.front(), r.spec.deficiencies_in.back()));
+  else
   md += fmt::format("Perturbation: {} on {:g}-ft rail, RECSIN inputs (Section 6.3: the joint shape in closed form, not a sampled track file, see "
                     "docs/criteria.md, Regimes), depth DIN = {:g} in "
                     "peak-to-peak; speeds {:g} to {:g} mph ({} runs). The depth and the speed range are frate's "
