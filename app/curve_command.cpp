@@ -79,7 +79,7 @@ int cmd_curve(const CurveArgs& a) {
       session->prepare();
     }
     std::vector<frate::SteadyCurveResult> rs;
-    for (double v : speeds) rs.push_back(frate::steady_curving(m, {radius, hand, a.cant_in, v}));
+    for (double v : speeds) rs.push_back(frate::try_steady_curving(m, {radius, hand, a.cant_in, v}));
     const frate::UnloadingLimit u = frate::unloading_limit(m, radius, hand, a.cant_in);
     const std::string report = frate::steady_curving_report(a.vehicle, rs, u);
     if (session) {

@@ -115,10 +115,11 @@ inline void rail_inputs(const Model& m, double t, Workspace& ws) {
 /// Throws NumericalError naming the worst DOF when Newton does not converge.
 State static_equilibrium(const Model& m);
 
-/// The same on the track as it is at time t: the rail input and the curving loads at t
-/// (a car standing on a spiral's twist: docs/curving.md). The memory is the sliders'
-/// unloaded one. Throws NumericalError as static_equilibrium().
-State static_equilibrium_at(const Model& m, double t);
+/// The same on the track as it is at time t: the curving loads at t and, `with_rail`, the
+/// rail input at t (a car standing on a spiral's twist: docs/curving.md), by a damped Newton
+/// (backtracking on the residual, for the kinks a curving load drives the elements through).
+/// The memory is the sliders' unloaded one. Throws NumericalError as static_equilibrium().
+State static_equilibrium_at(const Model& m, double t, bool with_rail = true);
 
 /// The frame of a static state: velocities zero, no rail input, sliders unloaded
 /// (what the static wheel loads and the linearisation start from).

@@ -46,6 +46,13 @@ struct SteadyCurveResult {
   double lateral_sum_lb = 0.0;          // ΣF2, + toward the centre of the curve
   double vertical_sum_lb = 0.0;         // Σ(F1 + F3)
   double mass = 0.0;                    // the car's total mass, lb.s²/in (the body DOFs')
+  /// The largest |centre-plate roll moment| over its lift limit (the vehicle's force_limits(),
+  /// MCPL = C1·R(10)/2: at 1 the carbody lifts off the centre plate onto a side bearing).
+  double roll_moment_fraction = 0.0;
+  /// False when the car has no steady state on this curve (Newton did not converge: in the
+  /// lumped model, the carbody rolling off its centre plates); `failure` says why.
+  bool steady = true;
+  std::string failure;
   /// The smallest wheel load as a fraction of its static load, over both trucks.
   double min_wheel_fraction() const;
 };
@@ -55,6 +62,8 @@ struct SteadyCurveResult {
 /// overturns), InputError for a curve out of range (named by its option: --radius-ft,
 /// --cant-in, --speed-mph).
 SteadyCurveResult steady_curving(const Model& straight, const SteadyCurve& c);
+/// The same, a car without a steady state given as a result with steady = false.
+SteadyCurveResult try_steady_curving(const Model& straight, const SteadyCurve& c);
 
 /// The 213.57 check on a curve of radius R and cant E: the largest cant deficiency E_u at
 /// which no wheel load is below `fraction` (0.6) of its static load, by bisection to
@@ -65,6 +74,9 @@ struct UnloadingLimit {
   double cfr_vmax_mph = 0.0;        // 213.57(b)'s V_max with that E_u (the 0.0007 constant)
   bool above_search = false;        // no unloading to `fraction` up to max_search_in: E_u ≥ that
   bool below_zero = false;          // already below `fraction` at E_u = 0 (no limit above it)
+  /// The limit is where the steady state ends (the car has none just beyond it) rather than
+  /// where a wheel reaches `fraction`: the lumped carbody lifting off its centre plates.
+  bool by_equilibrium = false;
   SteadyCurveResult at_limit;       // the steady state at the limit
   static constexpr double max_search_in = 24.0;
 };

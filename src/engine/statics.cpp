@@ -66,7 +66,13 @@ StaticFrame static_frame(const Model& m, const State& s, bool with_rail) {
 
 namespace {
 
-State solve_statics(const Model& m, double t, bool with_rail) {
+// the damped Newton of static_equilibrium_at: backtracking on a merit |r|² whose moment rows are
+// taken at a lever of 100 in, halving the step up to 30 times; more iterations for the kinks
+constexpr int damped_max_iterations = 200;
+constexpr int damped_max_halvings = 30;
+constexpr double damped_moment_lever_in = 100.0;
+
+State solve_statics(const Model& m, double t, bool with_rail, bool damped = false) {
   State s = m.vehicle->closed_form_statics(m);
   const Memory unloaded(m.vehicle->memory_layout());  // statics: the sliders' memory is unused
   s.memory.slot.resize(unloaded.slot.size(), 0.0);
@@ -83,7 +89,17 @@ State solve_statics(const Model& m, double t, bool with_rail) {
   Eigen::MatrixXd jac(n, n);
   const double weight = m.vehicle->static_weight(m);
   bool converged = false;
-  for (int it = 0; it < newton_max_iterations; ++it) {
+  const int max_iterations = damped ? damped_max_iterations : newton_max_iterations;
+  auto merit = [&](const Eigen::VectorXd& v) {
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double x = m.rotational[static_cast<std::size_t>(k)] ? v[k] / damped_moment_lever_in : v[k];
+      sum += x * x;
+    }
+    return sum;
+  };
+  std::vector<double> u_try(damped ? n : 0);
+  for (int it = 0; it < max_iterations; ++it) {
     residual(m, t, u, unloaded, ws, y, dydt, r);
     if (r.cwiseAbs().maxCoeff() < newton_tolerance * weight) {
       converged = true;
@@ -100,7 +116,18 @@ State solve_statics(const Model& m, double t, bool with_rail) {
       jac.col(j) = (rp - rm) / (2.0 * h);
     }
     const Eigen::VectorXd du = jac.fullPivLu().solve(-r);
-    for (int k = 0; k < n; ++k) u[k] += du[k];
+    if (!damped) {
+      for (int k = 0; k < n; ++k) u[k] += du[k];
+      continue;
+    }
+    const double m0 = merit(r);
+    double alpha = 1.0;
+    for (int h = 0; h <= damped_max_halvings; ++h, alpha *= 0.5) {
+      for (int k = 0; k < n; ++k) u_try[k] = u[k] + alpha * du[k];
+      residual(m, t, u_try, unloaded, ws, y, dydt, rp);
+      if (merit(rp) < m0) break;
+    }
+    u.swap(u_try);
   }
   if (!converged) {
     residual(m, t, u, unloaded, ws, y, dydt, r);
@@ -112,7 +139,7 @@ State solve_statics(const Model& m, double t, bool with_rail) {
                            fmt::format("static equilibrium did not converge: the residual of {} is {:.3e} {} "
                                        "after {} Newton iterations",
                                        dof, r[worst], m.rotational[static_cast<std::size_t>(worst)] ? "in.lb" : "lb",
-                                       newton_max_iterations));
+                                       max_iterations));
     }
   }
   for (int k = 0; k < n; ++k) s.y[2 * k + 1] = u[k];
@@ -128,6 +155,6 @@ State solve_statics(const Model& m, double t, bool with_rail) {
 
 State static_equilibrium(const Model& m) { return solve_statics(m, 0.0, false); }
 
-State static_equilibrium_at(const Model& m, double t) { return solve_statics(m, t, true); }
+State static_equilibrium_at(const Model& m, double t, bool with_rail) { return solve_statics(m, t, with_rail, true); }
 
 }  // namespace frate

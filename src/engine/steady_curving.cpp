@@ -53,7 +53,7 @@ SteadyCurveResult steady_curving(const Model& straight, const SteadyCurve& c) {
   m.curving = std::make_shared<const CurvingInput>(steady_curve(c.radius_ft, c.hand, c.cant_in, v));
   const State s0 = static_equilibrium(straight);
   const StaticFrame f0 = static_frame(straight, s0);
-  const State s = static_equilibrium(m);
+  const State s = static_equilibrium_at(m, 0.0, false);
   const StaticFrame f = static_frame(m, s);
 
   SteadyCurveResult r;
@@ -88,7 +88,25 @@ SteadyCurveResult steady_curving(const Model& straight, const SteadyCurve& c) {
     r.vertical_sum_lb += vert;
   }
   r.mass = total_mass(m);
+  for (const ForceLimit& l : m.vehicle->force_limits())
+    if (l.kind == Separation::Kind::centre_plate_lift)
+      r.roll_moment_fraction =
+          std::max(r.roll_moment_fraction, std::abs(f.force[static_cast<std::size_t>(l.force)]) / l.limit);
   return r;
+}
+
+SteadyCurveResult try_steady_curving(const Model& straight, const SteadyCurve& c) {
+  try {
+    return steady_curving(straight, c);
+  } catch (const NumericalError& e) {
+    SteadyCurveResult r;
+    r.curve = c;
+    r.speed_ft_per_s = c.speed_mph * curving::ft_per_s_per_mph;
+    r.cant_deficiency_in = curving::cant_deficiency_in(r.speed_ft_per_s, c.radius_ft, c.cant_in);
+    r.steady = false;
+    r.failure = e.what();
+    return r;
+  }
 }
 
 UnloadingLimit unloading_limit(const Model& straight, double radius_ft, int hand, double cant_in, double fraction,
@@ -100,13 +118,16 @@ UnloadingLimit unloading_limit(const Model& straight, double radius_ft, int hand
     return steady_curving(straight, c);
   };
   // passes: every wheel keeps `fraction` of its static load; no equilibrium (the car tips) fails
+  bool last_unsteady = false;
   auto passes = [&](double eu, SteadyCurveResult* out) {
     try {
       SteadyCurveResult r = at(eu);
       const bool ok = r.min_wheel_fraction() >= fraction;
       if (ok && out) *out = r;
+      if (!ok) last_unsteady = false;
       return ok;
     } catch (const NumericalError&) {
+      last_unsteady = true;
       return false;
     }
   };
@@ -130,11 +151,17 @@ UnloadingLimit unloading_limit(const Model& straight, double radius_ft, int hand
     }
     hi = std::min(2.0 * hi, UnloadingLimit::max_search_in);
   }
+  bool hi_unsteady = last_unsteady;  // how the upper end fails
   while (hi - lo > tolerance_in) {
     const double mid = 0.5 * (lo + hi);
-    if (passes(mid, &u.at_limit)) lo = mid;
-    else hi = mid;
+    if (passes(mid, &u.at_limit)) {
+      lo = mid;
+    } else {
+      hi = mid;
+      hi_unsteady = last_unsteady;
+    }
   }
+  u.by_equilibrium = hi_unsteady;
   return finish(lo);
 }
 
@@ -144,6 +171,11 @@ std::string steady_curving_csv(const std::vector<SteadyCurveResult>& rs) {
       "B_left_lb,B_right_lb,B_lateral_lb,B_l_over_v,B_l_over_v_outer,A_left_lb,A_right_lb,A_lateral_lb,A_l_over_v,"
       "A_l_over_v_outer,min_wheel_fraction\n";
   for (const SteadyCurveResult& r : rs) {
+    if (!r.steady) {  // no steady state: the curve and speed, the rest empty
+      s += fmt::format("{:.6g},{},{:.6g},{:.6g},{:.6g}{}\n", r.curve.radius_ft, r.curve.hand >= 0 ? "right" : "left",
+                       r.curve.cant_in, r.curve.speed_mph, r.cant_deficiency_in, std::string(14, ','));
+      continue;
+    }
     s += fmt::format("{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}", r.curve.radius_ft,
                      r.curve.hand >= 0 ? "right" : "left", r.curve.cant_in, r.curve.speed_mph, r.cant_deficiency_in,
                      r.unbalanced_g, r.carbody_roll_rad * 180.0 / 3.14159265358979323846, r.carbody_lateral_g);
@@ -171,6 +203,10 @@ std::string steady_curving_report(const std::string& vehicle, const std::vector<
        "  mph     in      g       deg                                                                   (truck) "
        " /static\n";
   for (const SteadyCurveResult& r : rs)
+    if (!r.steady)
+      s += fmt::format("  {:6.2f} {:6.3f}  no steady state (the carbody rolls off its centre plates)\n",
+                       r.curve.speed_mph, r.cant_deficiency_in);
+    else
     s += fmt::format("  {:6.2f} {:6.3f} {:7.4f} {:7.3f}  {:9.0f} {:9.0f} {:9.0f} {:9.0f}  {:8.0f} {:8.0f}  {:5.3f} {:5.3f} "
                      " {:5.3f}\n",
                      r.curve.speed_mph, r.cant_deficiency_in, r.unbalanced_g,
@@ -184,6 +220,12 @@ std::string steady_curving_report(const std::string& vehicle, const std::vector<
   else if (u.above_search)
     s += fmt::format("  no wheel below 60 % up to a cant deficiency of {:g} in (the search's end): E_u >= {:g} in\n",
                      UnloadingLimit::max_search_in, UnloadingLimit::max_search_in);
+  else if (u.by_equilibrium)
+    s += fmt::format("  largest cant deficiency E_u = {:.3f} in: beyond it the car has no steady state (the carbody's "
+                     "roll moment on its centre plates at {:.0f} % of MCPL = C1 R(10)/2, it rolls onto its side "
+                     "bearings and off); the lowest wheel is then at {:.1f} % of its static load\n",
+                     u.cant_deficiency_in, 100.0 * u.at_limit.roll_moment_fraction,
+                     100.0 * u.at_limit.min_wheel_fraction());
   else
     s += fmt::format("  largest cant deficiency E_u = {:.3f} in (lowest wheel at 60 %)\n", u.cant_deficiency_in);
   if (!u.below_zero)

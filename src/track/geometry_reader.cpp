@@ -99,8 +99,7 @@ constexpr std::array<Known, 11> known{{
 
 constexpr std::string_view layouts_text =
     "the columns are distance_ft|m and either left_vertical, right_vertical, left_alignment, right_alignment "
-    "or surface, crosslevel, alignment, gauge, each _in|mm, and optionally curvature_deg and superelevation_in|mm "
-    "(docs/track.md)";
+    "or surface, crosslevel, alignment, gauge, each _in|mm (docs/track.md)";
 
 // a number as the C locale writes it; nullopt when the field is not one
 std::optional<double> number(std::string_view s) {
