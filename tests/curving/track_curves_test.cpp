@@ -90,18 +90,23 @@ TEST(TrackCurves, ASpiralAtCrawlingSpeedIsTheStaticSolutionOfItsTwistedTrack) {
 }
 
 TEST(TrackCurves, WheelUnloadingGrowsWithTheTwistRate) {
-  double before = 0.0;
+  // at mid-spiral the cant is 2 in whatever the spiral's length (the same cant excess at
+  // crawling speed); the twist between the trucks doubles as the spiral halves
+  std::vector<double> unloading;
   for (double spiral_ft : {400.0, 200.0, 100.0}) {
     const Model m = on_spiral(spiral_ft, 1.0);
     const StaticFrame level = static_frame(m, static_equilibrium(m));
     State s = static_equilibrium_at(m, time_at(m, tangent_ft + 0.5 * spiral_ft));
     const StaticFrame st = static_frame(m, s, true);
-    double unloading = 0.0;
+    double u = 0.0;
     for (int k : wheels)
-      unloading = std::max(unloading, 1.0 - st.force[static_cast<std::size_t>(k)] / level.force[static_cast<std::size_t>(k)]);
-    EXPECT_GT(unloading, 1.5 * before) << spiral_ft << " ft spiral";
-    before = unloading;
+      u = std::max(u, 1.0 - st.force[static_cast<std::size_t>(k)] / level.force[static_cast<std::size_t>(k)]);
+    unloading.push_back(u);
   }
+  EXPECT_GT(unloading[1], unloading[0] + 0.02);
+  EXPECT_GT(unloading[2], unloading[1] + 0.02);
+  // the twist's share is linear in the twist rate: each halving adds twice the step before
+  EXPECT_NEAR(unloading[2] - unloading[1], 2.0 * (unloading[1] - unloading[0]), 0.1 * (unloading[2] - unloading[1]));
 }
 
 TEST(TrackCurves, OnTheCurveTheFrameHasTheCurvesCant) {
