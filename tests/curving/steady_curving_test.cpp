@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 Model documented(const Input& in) { return build_model(in, compat_profile(Fidelity::documented, in.program)); }
 Model boxcar() { return documented(testing::fratx1_example()); }
 Model hopper() { return documented(read_input(FRATE_SOURCE_DIR "/examples/vehicles/covered-hopper-100t.toml")); }
+Model trailers() { return documented(read_input(FRATE_SOURCE_DIR "/examples/fradf1.nml")); }  // FRATF1, two trailers
 
 constexpr double mph = curving::ft_per_s_per_mph;
 
@@ -43,7 +44,7 @@ void expect_loads_balance(const Model& m, const SteadyCurve& c) {
 }
 
 TEST(SteadyCurving, TrucksCarryTheUnbalancedLoadOfTheWholeCar) {
-  for (const Model& m : {boxcar(), hopper()}) {
+  for (const Model& m : {boxcar(), hopper(), trailers()}) {
     expect_loads_balance(m, {1146.0, 1, 4.0, 50.0});   // above balance (5 deg curve, 4 in)
     expect_loads_balance(m, {1146.0, -1, 4.0, 50.0});  // left-hand
     expect_loads_balance(m, {1146.0, 1, 4.0, 15.0});   // below balance: the load is inward

@@ -156,6 +156,25 @@ TEST(TrackCurves, AGeometryFileWithCurvesRunsEndToEndAndTheListingEchoesIt) {
   fs::remove_all(dir);
 }
 
+TEST(TrackCurves, ADesignedAlignmentIsATrackFile) {
+  const fs::path dir = fs::temp_directory_path() / "frate_track_alignment_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "route.toml") << "[[alignment]]\ntype = \"tangent\"\nlength_ft = 200\n"
+                                       "[[alignment]]\ntype = \"spiral\"\nlength_ft = 150\n"
+                                       "[[alignment]]\ntype = \"curve\"\nlength_ft = 1000\ndegree = 4\n"
+                                       "hand = \"left\"\ncant_in = 3\n";
+  const testing::Outcome o = testing::frate("run " FRATE_SOURCE_DIR "/examples/fradx1.nml --no-plots --track " +
+                                            (dir / "route.toml").string() + " --speed-mph 30 --out " +
+                                            (dir / "out").string());
+  ASSERT_EQ(o.status, 0) << o.output;
+  const std::string listing = testing::slurp(dir / "out" / "listing.txt");
+  EXPECT_NE(listing.find("  SPIRAL: 200.0 TO 350.0 FT\n  CURVE 1: 350.0 TO 1350.0 FT, LEFT-HAND, R = 1433 FT (4.000 DEG)"),
+            std::string::npos)
+      << listing.substr(0, 6000);
+  fs::remove_all(dir);
+}
+
 TEST(TrackCurves, AFileWithoutCurvesIsNotOnCurves) {
   Input in = read_input(FRATE_SOURCE_DIR "/examples/fradx1.nml");
   const fs::path file = fs::temp_directory_path() / "frate_track_curves_straight.csv";
