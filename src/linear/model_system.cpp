@@ -49,6 +49,7 @@ Model branch_model(const Model& m, const LinearizeOptions& opt) {
   if (opt.slipping) in.vehic.klsb = in.vehic.klsa = 0.0;
   if (opt.side_bearing_contact) in.vehic.gapb = in.vehic.gapa = 0.0;
   Model b = build_model(in, m.compat, m.rail);
+  b.curving = m.curving;  // the same curve (m.rail already holds its cross-level)
   b.deltat = m.deltat;
   b.n_steps = m.n_steps;
   return b;
