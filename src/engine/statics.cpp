@@ -1,7 +1,8 @@
 // Static equilibrium (Section 4.3, Fig. 4.6 "THE INITIAL DEFLECTIONS ARE").
 // Documented mode: Newton on the generalized forces with velocities zero, no rail
 // input and the friction sliders unloaded, from the vehicle's closed form. compat 1981:
-// the closed form alone, which reproduces the printed deflections.
+// the closed form alone, which reproduces the printed deflections. static_equilibrium_at: the
+// same Newton, damped, on the track as it is at a time t (curving loads, a spiral's twist).
 
 #include <algorithm>
 #include <cmath>
@@ -135,7 +136,7 @@ State solve_statics(const Model& m, double t, bool with_rail, bool damped = fals
     const double rmax = r.cwiseAbs().maxCoeff(&worst);
     if (!(rmax < newton_accept * weight)) {
       const std::string& dof = m.dof_names[static_cast<std::size_t>(worst)];
-      throw NumericalError(0.0, dof,
+      throw NumericalError(t, dof,
                            fmt::format("static equilibrium did not converge: the residual of {} is {:.3e} {} "
                                        "after {} Newton iterations",
                                        dof, r[worst], m.rotational[static_cast<std::size_t>(worst)] ? "in.lb" : "lb",
