@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <span>
 #include <string>
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include "frate/model.hpp"
 #include "frate/run.hpp"
 #include "frate/simulator.hpp"
+#include "frate/steady_curving.hpp"
 #include "frate/track_curves.hpp"
 #include "frate/track_geometry.hpp"
 #include "frate/vehicle_registry.hpp"
@@ -41,19 +43,18 @@ Input frictionless() {
   return in;
 }
 
-// tangent, spiral, a 5 deg right-hand curve with 4 in of cant, spiral, tangent
+// tangent, spiral, a 5 deg right-hand curve of 1500 ft with 4 in of cant, spiral, tangent
 std::shared_ptr<const CurvePath> spiralled(double spiral_ft) {
   std::vector<AlignmentElement> e(5);
   e[0] = {Kind::tangent, tangent_ft};
   e[1] = {Kind::spiral, spiral_ft};
-  e[2] = {Kind::curve, 600.0, curving::radius_from_degree_ft(5.0), AlignmentElement::Hand::right, 4.0};
+  e[2] = {Kind::curve, 1500.0, curving::radius_from_degree_ft(5.0), AlignmentElement::Hand::right, 4.0};
   e[3] = {Kind::spiral, spiral_ft};
   e[4] = {Kind::tangent, tangent_ft};
   return std::make_shared<AlignmentPath>(Alignment(e, "test"));
 }
 
-Model on_spiral(double spiral_ft, double speed_mph) {
-  const Input in = frictionless();
+Model on_spiral(double spiral_ft, double speed_mph, const Input& in = frictionless()) {
   Model m = build_model(in, compat_profile(Fidelity::documented, in.program), std::make_shared<rail::NoInput>());
   m.speed_ft_per_s = speed_mph * mph;
   put_on_curves(m, spiralled(spiral_ft), cg_start_ft, true);
@@ -107,6 +108,28 @@ TEST(TrackCurves, WheelUnloadingGrowsWithTheTwistRate) {
   EXPECT_GT(unloading[2], unloading[1] + 0.02);
   // the twist's share is linear in the twist rate: each halving adds twice the step before
   EXPECT_NEAR(unloading[2] - unloading[1], 2.0 * (unloading[1] - unloading[0]), 0.1 * (unloading[2] - unloading[1]));
+}
+
+TEST(TrackCurves, InTheBodyOfTheCurveTheRunSettlesOnTheSteadyState) {
+  // through the spiral at 30 mph, then 1300 ft (30 s) into the curve, where the sway the spiral
+  // started (about 0.5 Hz, decaying over some 20 s) has died out: the time-domain run's wheel
+  // and lateral forces are frate curve's steady state (the manual's boxcar, its friction
+  // snubbers included)
+  const Input in = testing::fratx1_example();
+  const Model m = on_spiral(200.0, 30.0, in);
+  const long steps = std::lround(time_at(m, tangent_ft + 200.0 + 1300.0) / m.deltat);
+  Simulator sim(m);
+  for (long i = 0; i < steps; ++i) ASSERT_TRUE(sim.step());
+  const SteadyCurveResult st = steady_curving(build_model(in, compat_profile(Fidelity::documented, in.program)),
+                                              {curving::radius_from_degree_ft(5.0), 1, 4.0, 30.0});
+  const FrameView fr = sim.frame();
+  const std::span<const double> f = fr.force;
+  for (int b = 0; b < 2; ++b) {
+    const TruckCurving& t = st.truck[b];
+    EXPECT_NEAR(f[static_cast<std::size_t>(6 * b)], t.wheel_left_lb, 0.005 * t.static_left_lb) << b;
+    EXPECT_NEAR(f[static_cast<std::size_t>(6 * b + 2)], t.wheel_right_lb, 0.005 * t.static_right_lb) << b;
+    EXPECT_NEAR(f[static_cast<std::size_t>(6 * b + 1)], t.lateral_lb, 0.02 * std::abs(t.lateral_lb)) << b;
+  }
 }
 
 TEST(TrackCurves, OnTheCurveTheFrameHasTheCurvesCant) {
