@@ -204,7 +204,7 @@ std::string steady_curving_report(const std::string& vehicle, const std::vector<
        " /static\n";
   for (const SteadyCurveResult& r : rs)
     if (!r.steady)
-      s += fmt::format("  {:6.2f} {:6.3f}  no steady state (the carbody rolls off its centre plates)\n",
+      s += fmt::format("  {:6.2f} {:6.3f}  no steady state found (the static solve did not converge)\n",
                        r.curve.speed_mph, r.cant_deficiency_in);
     else
     s += fmt::format("  {:6.2f} {:6.3f} {:7.4f} {:7.3f}  {:9.0f} {:9.0f} {:9.0f} {:9.0f}  {:8.0f} {:8.0f}  {:5.3f} {:5.3f} "
@@ -221,9 +221,9 @@ std::string steady_curving_report(const std::string& vehicle, const std::vector<
     s += fmt::format("  no wheel below 60 % up to a cant deficiency of {:g} in (the search's end): E_u >= {:g} in\n",
                      UnloadingLimit::max_search_in, UnloadingLimit::max_search_in);
   else if (u.by_equilibrium)
-    s += fmt::format("  largest cant deficiency E_u = {:.3f} in: beyond it the car has no steady state (the carbody's "
-                     "roll moment on its centre plates at {:.0f} % of MCPL = C1 R(10)/2, it rolls onto its side "
-                     "bearings and off); the lowest wheel is then at {:.1f} % of its static load\n",
+    s += fmt::format("  largest cant deficiency E_u = {:.3f} in: beyond it the static solve finds no steady state "
+                     "(the centre plates' roll moment at the limit is {:.0f} % of MCPL = C1 R(10)/2, where the "
+                     "carbody lifts onto a side bearing); the lowest wheel is then at {:.1f} % of its static load\n",
                      u.cant_deficiency_in, 100.0 * u.at_limit.roll_moment_fraction,
                      100.0 * u.at_limit.min_wheel_fraction());
   else
