@@ -99,7 +99,9 @@ const std::vector<std::string>& frate_output_names() {
       "modes.json", "modes", "fresp_*.csv", "fresp_*.png", "fresp_*.svg", "converge.csv", "converge.png",
       "converge.svg", "events.csv",
       // hunting
-      "hunting.csv", "hunting.svg", "hunting.md"};
+      "hunting.csv", "hunting.svg", "hunting.md",
+      // curve
+      "curve.txt", "curve.csv"};
   return names;
 }
 
