@@ -132,7 +132,7 @@ int cmd_sweep(const SweepArgs& a) {
     const frate::Input base = frate::read_input(a.deck, frate::cli::program_option(a.program));
     const frate::Study study = frate::read_study(a.study);
     const frate::CaseSource cases(study);  // made on demand, nothing up front
-    const std::vector<frate::MetricInfo> infos = frate::describe_metrics(study, base.program);
+    const std::vector<frate::MetricInfo> infos = frate::describe_metrics(study, base);
     // a case in flight stops at an interrupt too: the interrupt is bounded in time
     const frate::CaseRunner runner = frate::make_case_runner(base, study, frate::interrupt_flag());
     const fs::path out(a.out);

@@ -24,16 +24,21 @@ struct Channel {
   double (*value)(const Model&, const FrameView&);
 };
 
-/// Every channel of a program, in group/curve order.
+/// Every channel of a program, in group/curve order (a vehicle file's: those of four
+/// ladings); of one input, those its model gives (a vehicle file's N ladings).
 std::span<const Channel> all_channels(Program program);
+std::span<const Channel> all_channels(const Input& input);
 
 /// The title of an IPLOT group, e.g. "VERTICAL (Z) INPUT MOTION".
 std::string_view group_title(Program program, int group);
+std::string_view group_title(const Input& input, int group);
 
 /// The channels of the groups the deck selects (IPLOT(I) non-zero).
 std::vector<const Channel*> selected_channels(const Input& input);
 
 /// Finds a channel by key or by "G.C" (group.curve), e.g. "4.1". nullptr when none.
 const Channel* find_channel(Program program, std::string_view name);
+const Channel* find_channel(const Input& input, std::string_view name);
+const Channel* find_channel(std::span<const Channel> channels, std::string_view name);
 
 }  // namespace frate

@@ -68,6 +68,10 @@ struct Excit {
   double twbase = 0.0;        // TWBASE, in: truck wheelbase (0: each truck sees its centre)
 };
 
+/// The most lading slots an input may carry (a vehicle file's [[lading]] tables): the FRATX1
+/// model's channel functions are made for this many (docs/vehicle.md, "How many ladings").
+inline constexpr int max_lading_slots = 32;
+
 /// Namelist VEHIC (Table 3-4, and ERRATA section 5 for the lading variables).
 struct Vehic {
   int nmas = 3;                      // NMAS: 3 (FRATX1, FRATF1), 5 or 7 (FRATF1)
@@ -104,14 +108,18 @@ struct Vehic {
   double xzcmom = 0.0, xrcmom = 0.0; // XZCMOM, XRCMOM, in.lb.s/rad (FRATF1)
   double ffsb = 0.0, ffsa = 0.0;     // FFSB, FFSA, lb
   double chsb = 0.0, chsa = 0.0;     // CHSB, CHSA, lb.s/in
-  std::array<double, 4> mlad{};      // MLAD(4), lb.s^2/in
-  std::array<double, 4> inlad{};     // INLAD(4), in.lb.s^2
-  std::array<double, 4> hl{};        // HL(4), in
-  std::array<double, 4> dlad{};      // DLAD(4), in
-  std::array<double, 4> rlad{};      // RLAD(4), in
+  // The lading slots: MLAD(4) in a deck; a vehicle file sizes them to max(4, its ladings)
+  // (docs/vehicle.md, "How many ladings"). KLAD and CLAD hold three per slot.
+  std::vector<double> mlad = std::vector<double>(4);    // MLAD(4), lb.s^2/in
+  std::vector<double> inlad = std::vector<double>(4);   // INLAD(4), in.lb.s^2
+  std::vector<double> hl = std::vector<double>(4);      // HL(4), in
+  std::vector<double> dlad = std::vector<double>(4);    // DLAD(4), in
+  std::vector<double> rlad = std::vector<double>(4);    // RLAD(4), in
   double bx = 0.0, by = 0.0, bz = 0.0;  // BX, BY, BZ, in: lading corner
-  std::array<double, 12> klad{};     // KLAD(12): z, x, phi per lading
-  std::array<double, 12> clad{};     // CLAD(12)
+  std::vector<double> klad = std::vector<double>(12);   // KLAD(12): z, x, phi per lading
+  std::vector<double> clad = std::vector<double>(12);   // CLAD(12)
+  /// The lading slots (4 in a deck).
+  int lading_slots() const { return static_cast<int>(mlad.size()); }
 };
 
 /// Namelist MODAL (Table 3-5).

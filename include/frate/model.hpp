@@ -6,7 +6,7 @@
 // State layout (Appendix B): y[2k] = velocity, y[2k+1] = displacement of DOF k
 // (VAR(2k-1), VAR(2k) in FORTRAN's 1-based numbering). FRATX1 DOF order:
 //   0 X1  1 X2  2 X3  3 Z1  4 Z2  5 Z3  6 PHI1  7 PHI2  8 PHI3  9 THETA  10 ALPHA  11 ETA1
-//   then per lading i = 1..4: ZL(i), XL(i), PHIL(i)  (12 + 3(i-1) + 0, 1, 2)
+//   then per lading i = 1..n_lading: ZL(i), XL(i), PHIL(i)  (12 + 3(i-1) + 0, 1, 2)
 // FRATF1 (Table 5-1): the same 0..10, then 11 X4 12 X5 13 Z4 14 Z5 15 PHI4 16 PHI5
 //   17 THETAV 18 ALPHAV 19 X6 20 X7 21 Z6 22 Z7 23 PHI6 24 PHI7 25 THETAT 26 ALPHAT,
 //   27..30 ETA1..ETA4, then the ladings from 31 (1-2 in the B trailer, 3-4 in the A).
@@ -66,7 +66,7 @@ struct Model {
   Input input;                        // the deck the model was built from (the listing echoes it)
 
   int n_modes = 1;                    // carbody modes (FRATX1: the torsion mode; FRATF1: NMODES)
-  int n_lading = 0;                   // lading masses, 0..4
+  int n_lading = 0;                   // lading masses, 0..4 (a vehicle file: 0..max_lading_slots)
   int n_dof = 12;                     // FRATX1 12 + 3·n_lading; FRATF1 31 + 3·n_lading
   int n_springs = 12;                 // F(1..12); FRATF1 F(1..28)
   int n_force = 12;                   // n_springs + 3·n_lading
@@ -111,5 +111,8 @@ Model build_model(const Input& input, const CompatProfile& compat, std::shared_p
 /// The channels and group titles of a program's vehicle, without building a model.
 std::span<const Channel> vehicle_channels(Program program);
 std::span<const std::string_view> vehicle_group_titles(Program program);
+/// Those of one input's vehicle (a vehicle file's lading groups): its model's.
+std::span<const Channel> vehicle_channels(const Input& input);
+std::span<const std::string_view> vehicle_group_titles(const Input& input);
 
 }  // namespace frate

@@ -25,6 +25,7 @@ long sample_every_steps(const Input& in, double sample_hz);
 
 /// The channels of a comma-separated list of keys or "G.C" (group.curve). Throws InputError
 /// (variable --psd) for an empty list or an unknown channel.
+std::vector<const Channel*> psd_channels(const Input& input, std::string_view list);
 std::vector<const Channel*> psd_channels(Program program, std::string_view list);
 
 /// The Welch segment for n samples: the largest power of two ≤ n/4 (so at least 7 half-

@@ -290,7 +290,10 @@ struct MetricInfo {
   bool limit_is_floor = false;  // a criterion: passes at or above its limit (>=, >)
 };
 
-/// Describes the metrics for a program. Throws InputError for an unknown channel.
+/// Describes the metrics for a base input (its channels: a vehicle file's ladings). Throws
+/// InputError for an unknown channel.
+std::vector<MetricInfo> describe_metrics(const Study& study, const Input& base);
+/// The same for a kind's template channels.
 std::vector<MetricInfo> describe_metrics(const Study& study, Program program);
 
 /// Applies the study's settings, a case's values and the track to a copy of

@@ -92,12 +92,17 @@ struct VehicleKind {
   /// The model of a validated Input of this kind (the factory then sets its rail input).
   /// Throws ModelError when the input cannot make one.
   Model (*build)(const Input& in, const CompatProfile& cp) = nullptr;
-  /// The output channels (IPLOT groups) and group titles, without building a model.
+  /// The output channels (IPLOT groups) and group titles, without building a model (for a
+  /// kind with input_channels below, those of its template input, e.g. four ladings).
   std::span<const Channel> (*channels)() = nullptr;
   std::span<const std::string_view> (*group_titles)() = nullptr;
   /// Sets the kind's own 1981 quirks on a profile that already has the shared ones
   /// (compat_profile()); null when the kind has none.
   void (*compat_1981)(CompatProfile& p) = nullptr;
+  /// The channels and group titles of one input of the kind, where they depend on it (a
+  /// vehicle file's ladings): what its model's Vehicle::channels() gives. Null: those above.
+  std::span<const Channel> (*input_channels)(const Input& in) = nullptr;
+  std::span<const std::string_view> (*input_group_titles)(const Input& in) = nullptr;
 };
 
 /// Adds a kind; returns the Program id inputs of this kind carry. Kinds are never removed;

@@ -282,7 +282,7 @@ py::dict channel_dict(const frate::Channel& c) {
 }
 
 const frate::Channel& channel_of(const Run& r, const std::string& name) {
-  const frate::Channel* c = frate::find_channel(r.model.program, name);
+  const frate::Channel* c = frate::find_channel(r.model.input, name);
   if (!c)
     throw py::key_error("no channel '" + name + "' in " + std::string(frate::program_name(r.model.program)) +
                         " (give 'G.C' such as '3.4', or a key from Result.channels())");
@@ -480,7 +480,7 @@ py::list do_sweep(const Deck& deck, const std::string& study_text, const std::st
   const frate::Study study =
       from_file ? frate::read_study(study_text) : frate::parse_study(study_text, study_name);
   frate::CaseSource cases(study);
-  const std::vector<frate::MetricInfo> infos = frate::describe_metrics(study, deck.input.program);
+  const std::vector<frate::MetricInfo> infos = frate::describe_metrics(study, deck.input);
   // the cases on the library's pool; Ctrl-C stops the running cases at a step and
   // starts no other (SweepHooks::cancel), and what finished comes back
   std::vector<frate::CaseResult> results;
@@ -875,7 +875,7 @@ PYBIND11_MODULE(_frate, m) {
       })
       .def("channels", [](const Result& r) {
         py::list out;
-        for (const frate::Channel& c : frate::all_channels(r.run->model.program)) out.append(channel_dict(c));
+        for (const frate::Channel& c : frate::all_channels(r.run->model.input)) out.append(channel_dict(c));
         return out;
       }, "The channel table: key, name ('G.C'), group, curve, title, unit of every channel.")
       .def("channel", [](const Result& r, const std::string& name) { return channel_values(*r.run, name); },

@@ -33,7 +33,7 @@ const int k_side_springs[4] = {1, 3, 7, 9};
 // a channel of the program's table as a quantity
 void add_channel(std::vector<Quantity>& out, const Model& m, const std::string& family,
                  const std::string& instance, const char* channel, const std::string& how) {
-  const Channel* ch = find_channel(m.program, channel);
+  const Channel* ch = find_channel(m.input, channel);
   if (!ch) return;
   Quantity q;
   q.family = family;

@@ -434,24 +434,25 @@ void read_trucks(const Table& root, Context& cx) {
   throw cx.rd.error(tn->source(), "trucks", "type", fmt::format("unknown truck type '{}'; the truck types are {}", type, names));
 }
 
-// The FRATX1 model a file builds holds four ladings: the deck's MLAD(4)..RLAD(4), KLAD(12),
-// CLAD(12) that the file maps onto, the torsion mode's COEF(3..6, 9..12, 15..18), its DOF
-// table (12 + 3 per lading) and channel groups 8, 9 (one curve per lading) and 12-15 (one
-// group per lading). docs/vehicle.md, "How many ladings".
-constexpr int max_ladings = 4;
-
+// The ladings size the lading slots: max(4, N) (the deck's four when N <= 4, so a file of
+// up to four ladings is the deck it stands for), the DOFs 12 + 3N, and the channel groups
+// (two more per lading beyond 4). docs/vehicle.md, "How many ladings".
 void read_ladings(const toml::node& n, Context& cx) {
   const toml::array* a = n.as_array();
   if (!a || !a->is_array_of_tables())
     throw cx.rd.error(n.source(), "", "lading", "expected an array of tables ([[lading]])");
   Vehic& v = cx.in.vehic;
+  const std::size_t slots = std::max<std::size_t>(4, std::min<std::size_t>(a->size(), max_lading_slots));
+  for (std::vector<double>* x : {&v.mlad, &v.inlad, &v.hl, &v.dlad, &v.rlad}) x->resize(slots);
+  v.klad.resize(3 * slots);
+  v.clad.resize(3 * slots);
   int i = 0;
   for (const toml::node& e : *a) {
     Table t(cx, *e.as_table(), fmt::format("lading[{}]", i + 1), {"mass", "roll_inertia", "cg", "vertical", "lateral", "roll"});
-    if (i >= max_ladings)
-      throw t.error_here("", fmt::format("lading {} is one too many: a vehicle file carries at most {} ladings, the "
-                                         "FRATX1 model's lading DOFs and channel groups 12-15 (docs/vehicle.md)",
-                                         i + 1, max_ladings));
+    if (i >= max_lading_slots)
+      throw t.error_here("", fmt::format("lading {} is one too many: a vehicle file carries at most {} ladings "
+                                         "(docs/vehicle.md, \"How many ladings\")",
+                                         i + 1, max_lading_slots));
     const std::size_t u = static_cast<std::size_t>(i);
     t.read("mass", mass, Sign::positive, v.mlad[u], el("MLAD", i + 1));
     t.read("roll_inertia", inertia, Sign::positive, v.inlad[u], el("INLAD", i + 1));
@@ -598,6 +599,8 @@ Input parse_vehicle_file(std::string_view text, const std::string& file) {
                cx);
   read_trucks(root, cx);
   if (const toml::node* l = root.find("lading")) read_ladings(*l, cx);
+  // the groups of the file's channels (its ladings'), that [output] groups may name
+  cx.in.contrl.iplot.resize(vehicle_kind(cx.in.program).input_group_titles(cx.in).size());
   if (auto o = root.sub("output", false, {"groups", "lading_corner"})) read_output(*o, cx);
   read_run(*root.sub("run", true, {"step", "stop", "store_from", "run_number", "print_every", "debug"}), cx);
   if (auto e = root.sub("excitation", false, excitation_keys)) read_excitation(*e, cx);

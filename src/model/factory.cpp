@@ -28,6 +28,16 @@ std::span<const std::string_view> vehicle_group_titles(Program program) {
   return vehicle_kind(program).group_titles();
 }
 
+std::span<const Channel> vehicle_channels(const Input& input) {
+  const VehicleKind& k = vehicle_kind(input.program);
+  return k.input_channels ? k.input_channels(input) : k.channels();
+}
+
+std::span<const std::string_view> vehicle_group_titles(const Input& input) {
+  const VehicleKind& k = vehicle_kind(input.program);
+  return k.input_group_titles ? k.input_group_titles(input) : k.group_titles();
+}
+
 CompatProfile compat_profile(Fidelity fidelity, Program program) {
   CompatProfile p;
   p.fidelity = fidelity;

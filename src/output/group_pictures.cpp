@@ -32,7 +32,7 @@ std::vector<std::string> write_group_pictures(const Input& input, const TimeHist
   while (i < th.series.size()) {
     const int group = th.series[i].channel->group;
     PlotSpec spec;
-    const std::string title(group_title(input.program, group));
+    const std::string title(group_title(input, group));
     spec.title = fmt::format("{} run {}: plot {}, {}", program_name(input.program),
                              fortran_f(input.contrl.runo, 2), group, title);
     spec.x_label = "time, s";

@@ -95,7 +95,7 @@ struct Hdf5History::Impl {
   bool committed = false;
 
   Impl(const Model& model, const RunOptions& w, fs::path t)
-      : m(model), window(w), channels(all_channels(model.program)), target(std::move(t)) {}
+      : m(model), window(w), channels(all_channels(model.input)), target(std::move(t)) {}
 
   [[noreturn]] void fail(const std::string& why) const {
     throw IoError(fmt::format("cannot write {}: {}", target.string(), why));

@@ -150,7 +150,7 @@ void write_printer_plots(std::ostream& os, const Input& input, const TimeHistory
   out.reserve(printer_plot_size(p));
   for (std::size_t i = 0; i < th.series.size();) {
     p.group = th.series[i].channel->group;
-    p.group_title = std::string(group_title(input.program, p.group));
+    p.group_title = std::string(group_title(input, p.group));
     p.legends.clear();
     p.curves.clear();
     for (; i < th.series.size() && th.series[i].channel->group == p.group; ++i) {

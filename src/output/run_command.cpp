@@ -61,6 +61,7 @@ void check_criteria_exist(const criteria::CriteriaSet& set, const Model& model) 
     const std::string_view q = c.quantity;
     bool could = false;  // another model (program, lading) may give it
     if (q.starts_with("channel:")) {
+      could = find_channel(model.input, q.substr(8)) != nullptr;
       for (Program p : vehicle_kinds()) could = could || find_channel(p, q.substr(8)) != nullptr;
     } else {
       const std::string_view family = q.substr(0, q.find('.'));
@@ -145,7 +146,7 @@ RunCommandResult run_command(const Input& input, const RunCommandOptions& o, std
     if (o.stream)
       throw InputError({"command line", 0, 0, "", "--psd"},
                        "--psd needs the stored history, which --stream does not keep: drop one of them");
-    psd = psd_channels(input.program, o.psd);
+    psd = psd_channels(input, o.psd);
   }
   const bool chosen_schedule = o.every_step || o.sample_hz || o.every > 0;
   try {
@@ -274,7 +275,7 @@ RunCommandResult run_command(const Input& input, const RunCommandOptions& o, std
     }
     if (hdf5)
       summary["run"]["hdf5"] = {{"file", "timehistory.h5"}, {"rows", hdf5->rows()},
-                                {"channels", all_channels(input.program).size()}};
+                                {"channels", all_channels(input).size()}};
     if (!psd.empty() && results.history.size() >= 64) {
       summary["psd"] = run_psd_json(*model, results, stored_every, psd);
       if (!o.no_plots)
@@ -291,7 +292,7 @@ RunCommandResult run_command(const Input& input, const RunCommandOptions& o, std
                             th.series.size());
       if (hdf5)
         text << fmt::format(", timehistory.h5 ({} rows, {} channels)", hdf5->rows(),
-                            all_channels(input.program).size());
+                            all_channels(input).size());
       text << ", summary.json";
       if (out_result.verdicts) text << ", criteria.json";
       if (!pics.empty()) text << fmt::format(", plots/ ({} {})", pics.size(), png_pictures() ? "SVG + PNG" : "SVG");

@@ -48,7 +48,9 @@ long sample_every_steps(const Input& in, double sample_hz) {
                                sample_hz, dt, top, top / hi, top / lo));
 }
 
-std::vector<const Channel*> psd_channels(Program program, std::string_view list) {
+namespace {
+
+std::vector<const Channel*> psd_channels(std::span<const Channel> channels, Program program, std::string_view list) {
   std::vector<const Channel*> out;
   std::size_t pos = 0;
   while (pos <= list.size()) {
@@ -57,7 +59,7 @@ std::vector<const Channel*> psd_channels(Program program, std::string_view list)
     while (!name.empty() && name.front() == ' ') name.remove_prefix(1);
     while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
     if (name.empty()) throw InputError(option_at("--psd"), "an empty channel name: give keys or G.C, comma separated");
-    const Channel* ch = find_channel(program, name);
+    const Channel* ch = find_channel(channels, name);
     if (!ch)
       throw InputError(option_at("--psd"), fmt::format("no such {} channel '{}' (give \"G.C\", IPLOT group.curve, or "
                                                        "a key, docs/outputs.md)",
@@ -67,6 +69,16 @@ std::vector<const Channel*> psd_channels(Program program, std::string_view list)
     pos = comma + 1;
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<const Channel*> psd_channels(const Input& input, std::string_view list) {
+  return psd_channels(all_channels(input), input.program, list);
+}
+
+std::vector<const Channel*> psd_channels(Program program, std::string_view list) {
+  return psd_channels(all_channels(program), program, list);
 }
 
 std::size_t psd_segment(std::size_t n) {

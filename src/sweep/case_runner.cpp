@@ -97,7 +97,9 @@ Input case_input(const Input& base, const Study& study, const Case& c) {
   return in;
 }
 
-std::vector<MetricInfo> describe_metrics(const Study& study, Program program) {
+namespace {
+
+std::vector<MetricInfo> describe_metrics(const Study& study, std::span<const Channel> channels, Program program) {
   std::vector<MetricInfo> out;
   std::vector<criteria::CriteriaSet> sets;
   for (const MetricSpec& m : study.metrics) {
@@ -105,7 +107,7 @@ std::vector<MetricInfo> describe_metrics(const Study& study, Program program) {
     info.name = m.name();
     switch (m.kind) {
       case MetricSpec::Kind::channel: {
-        const Channel* ch = find_channel(program, m.channel);
+        const Channel* ch = find_channel(channels, m.channel);
         if (!ch)
           throw InputError({study.source, 0, 0, "metric", m.channel},
                            fmt::format("no such {} channel (give \"G.C\", IPLOT group.curve, or a key)",
@@ -142,6 +144,16 @@ std::vector<MetricInfo> describe_metrics(const Study& study, Program program) {
     out.push_back(std::move(info));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<MetricInfo> describe_metrics(const Study& study, const Input& base) {
+  return describe_metrics(study, all_channels(base), base.program);
+}
+
+std::vector<MetricInfo> describe_metrics(const Study& study, Program program) {
+  return describe_metrics(study, all_channels(program), program);
 }
 
 namespace {
@@ -234,9 +246,9 @@ class CaseEngine {
     }
     for (const StudyVariable& v : study.variables)
       if (!v.is_track()) check_name(base, study, "variables", v.name);
-    (void)describe_metrics(study, base.program);  // every channel exists
+    (void)describe_metrics(study, base);  // every channel exists
 
-    for (const std::string& name : study_channels(study)) channels_.push_back(find_channel(base.program, name));
+    for (const std::string& name : study_channels(study)) channels_.push_back(find_channel(base, name));
     for (const MetricSpec& m : study.metrics)
       if (m.kind == MetricSpec::Kind::min_wheel_load && wheels_.empty()) wheels_ = wheel_springs();
     profile_ = compat_profile(study.fidelity, base.program);

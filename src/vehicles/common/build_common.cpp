@@ -16,7 +16,7 @@ void require_positive(double v, const char* name) {
 
 int count_ladings(const Vehic& v, int max_lading) {
   int n = 0;
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < v.lading_slots(); ++i)
     if (v.mlad[i] > 0.0) n = i + 1;
   for (int i = 0; i < n; ++i) {
     if (!(v.mlad[i] > 0.0))
@@ -85,9 +85,10 @@ ModelCore make_common_core(const Input& in, const CompatProfile& cp, int n_ladin
   k.by = v.by;
   k.bz = v.bz;
   k.n_lading = n_lading;
-  // the geometry of all four ladings (the channels report the carbody point where a lading
+  // the geometry of every lading slot (the channels report the carbody point where a lading
   // would ride), the springs and masses of those present
-  for (int i = 0; i < 4; ++i) {
+  k.lading.resize(static_cast<std::size_t>(v.lading_slots()));
+  for (std::size_t i = 0; i < k.lading.size(); ++i) {
     k.lading[i].hl = v.hl[i];
     k.lading[i].dlad = v.dlad[i];
     k.lading[i].rlad = v.rlad[i];

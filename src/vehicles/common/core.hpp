@@ -1,10 +1,11 @@
 #pragma once
 // What both vehicles are made of: two trucks (the one truck model), a carbody on their
-// centre plates and up to four sprung ladings. Built by each vehicle's builder, read-only
+// centre plates and its sprung ladings (4 slots in a deck, N in a vehicle file). Built by each vehicle's builder, read-only
 // afterwards. Program-specific parts (FRATX1's torsion mode, FRATF1's flatcar modes and
 // trailers) live in the vehicle's own folder.
 
 #include <array>
+#include <vector>
 
 #include "elements/force_elements.hpp"
 #include "elements/truck.hpp"
@@ -34,8 +35,8 @@ struct ModelCore {
   std::array<double, 2> inv_truck_mass{}, inv_truck_inertia{};
   double inv_m3 = 0.0;                          // 1/M(3)
   double inv_i3 = 0.0, inv_i4 = 0.0, inv_i5 = 0.0;  // 1/INERT(3..5): roll, pitch, yaw
-  std::array<LadingCore, 4> lading;
-  int n_lading = 0;
+  std::vector<LadingCore> lading;  // the lading slots (Vehic::lading_slots), sized at build
+  int n_lading = 0;                // the ladings in use, 1..n_lading (<= lading.size())
   double bx = 0.0, by = 0.0, bz = 0.0;  // BX, BY, BZ: a lading corner from its c.g., in
   double g = 386.0;                     // in/s²
 };

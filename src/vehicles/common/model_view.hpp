@@ -19,7 +19,7 @@ enum Dof : int { X1 = 1, X2, X3, Z1, Z2, Z3, PHI1, PHI2, PHI3, THETA, ALPHA, ETA
 double gravity(const Model& m);       // in/s^2
 double deg_per_rad(const Model& m);   // 57.296 in compat 1981, 180/pi otherwise
 
-/// DOF number of lading i (1..4) component c (0 = Z, 1 = X, 2 = phi); 0 when absent.
+/// DOF number of lading i (1..n_lading) component c (0 = Z, 1 = X, 2 = phi); 0 when absent.
 int lading_dof(const Model& m, int lading, int component);
 
 // values of a frame; dof is 1-based, 0 gives 0

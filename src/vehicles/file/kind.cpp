@@ -1,8 +1,9 @@
 // The vehicle file's entry in the vehicle registry (frate/vehicle_registry.hpp): a car
 // described in TOML (docs/vehicle.md), read by src/input/vehicle_file.cpp into the
-// variables of a FRATX1 deck and built as the FRATX1 vehicle. So the entry is FRATX1's
-// (its deck format for the variables the file stands for, its builder, channels and 1981
-// quirks) with the file's own reader, and a name of its own.
+// variables of a FRATX1 deck (its lading slots sized to the file's ladings) and built as the
+// FRATX1 vehicle. So the entry is FRATX1's (its deck format for the variables the file
+// stands for, its builder, channels and 1981 quirks) with the file's own reader, a name of
+// its own, and the channels of an input's own lading count.
 
 #include <string>
 
@@ -18,6 +19,12 @@ namespace {
 
 bool claims(const std::string& path) { return is_vehicle_file(path); }
 
+// a file's channels follow its ladings (docs/vehicle.md, "How many ladings"): the model's
+std::span<const Channel> file_channels(const Input& in) { return fratx1_layout(in.vehic.lading_slots()).channels; }
+std::span<const std::string_view> file_group_titles(const Input& in) {
+  return fratx1_layout(in.vehic.lading_slots()).titles;
+}
+
 }  // namespace
 
 const VehicleKind& vehicle_file_kind() {
@@ -27,6 +34,8 @@ const VehicleKind& vehicle_file_kind() {
     v.name = "VEHICLE";
     v.description = "a vehicle file, docs/vehicle.md, on the FRATX1 model";
     v.file = &format;
+    v.input_channels = file_channels;  // channels() and group_titles(): the 4-lading template
+    v.input_group_titles = file_group_titles;
     return v;
   }();
   return k;

@@ -1,6 +1,6 @@
 // FRATX1 assembly (Section 4): masses, geometry, the truck elements, the carbody torsion
-// mode of Table 4-6 and the ladings. Every CompatProfile switch that changes a parameter
-// is applied here, once.
+// mode of Table 4-6 and the ladings (every slot the input carries). Every CompatProfile
+// switch that changes a parameter is applied here, once.
 
 #include <cmath>
 #include <memory>
@@ -29,7 +29,21 @@ std::array<double, 2> centre_plate_loads(const Vehic& v, int n_lading, double g)
   return {b, total - b};
 }
 
-/// Table 4-6: DREF = π/OR(1)/2, SRIN3 = √(INERT(3)/2).
+/// Table 4-6's terms of lading slot i, from its position: the section roll at its DLAD,
+/// COEF(3+i), and its z and x, COEF(9+i), COEF(15+i) (i 0-based; the same forms for a slot
+/// beyond the deck's four). DREF = π/OR(1)/2, SRIN3 = √(INERT(3)/2).
+struct LadingCoef {
+  double phi, z, x;
+};
+LadingCoef lading_coefficients(const Vehic& v, std::size_t i) {
+  const double dref = pi / v.or_[0] / 2.0;
+  const double srin3 = std::sqrt(v.inert[2] / 2.0);
+  const double c = std::sin(v.dlad[i] * dref) / srin3;
+  return {c, -v.hl[i] * (1.0 - std::cos(c)) + v.rlad[i] * std::sin(c),
+          -v.hl[i] * std::sin(c) + v.rlad[i] * (1.0 - std::cos(c))};
+}
+
+/// Table 4-6, COEF(1..18): the trucks' terms and those of lading slots 1-4.
 std::array<double, 18> torsion_coefficients(const Vehic& v) {
   std::array<double, 18> c{};
   require_positive(std::abs(v.or_[0]), "|OR(1)|");
@@ -37,13 +51,16 @@ std::array<double, 18> torsion_coefficients(const Vehic& v) {
   const double srin3 = std::sqrt(v.inert[2] / 2.0);
   c[0] = std::sin(v.l / 2.0 * dref) / srin3;
   c[1] = std::sin(-v.l / 2.0 * dref) / srin3;
-  for (int i = 0; i < 4; ++i) c[2 + i] = std::sin(v.dlad[i] * dref) / srin3;
   c[6] = v.h / 2.0 * (1.0 - std::cos(c[0]));
   c[7] = v.h / 2.0 * (1.0 - std::cos(c[1]));
-  for (int i = 0; i < 4; ++i) c[8 + i] = -v.hl[i] * (1.0 - std::cos(c[2 + i])) + v.rlad[i] * std::sin(c[2 + i]);
   c[12] = v.h / 2.0 * std::sin(c[0]);
   c[13] = v.h / 2.0 * std::sin(c[1]);
-  for (int i = 0; i < 4; ++i) c[14 + i] = -v.hl[i] * std::sin(c[2 + i]) + v.rlad[i] * (1.0 - std::cos(c[2 + i]));
+  for (std::size_t i = 0; i < 4; ++i) {
+    const LadingCoef l = lading_coefficients(v, i);
+    c[2 + i] = l.phi;
+    c[8 + i] = l.z;
+    c[14 + i] = l.x;
+  }
   return c;
 }
 
@@ -65,7 +82,7 @@ Model build_fratx1(const Input& in, const CompatProfile& cp) {
   fill_run_fields(in, cp, m);
 
   // ladings: 1..n with MLAD > 0
-  const int n_lad = count_ladings(v, 4);
+  const int n_lad = count_ladings(v, v.lading_slots());
   m.n_lading = n_lad;
   m.n_modes = 1;
   m.n_dof = 12 + 3 * n_lad;
@@ -110,10 +127,11 @@ Model build_fratx1(const Input& in, const CompatProfile& cp) {
     k.inv_truck_mass[b] = 1.0 / k.truck[b].mass;
     k.inv_truck_inertia[b] = 1.0 / k.truck[b].roll_inertia;
   }
-  for (int i = 0; i < 4; ++i) {
-    k.lading[i].c_phi = c[2 + i];
-    k.lading[i].c_z = c[8 + i];
-    k.lading[i].c_x = c[14 + i];
+  for (std::size_t i = 0; t.present && i < k.lading.size(); ++i) {
+    const LadingCoef l = lading_coefficients(v, i);
+    k.lading[i].c_phi = l.phi;
+    k.lading[i].c_z = l.z;
+    k.lading[i].c_x = l.x;
   }
   FloorEnds ends;
   ends.y = {std::abs(v.or_[0]), -std::abs(v.or_[1])};

@@ -1,12 +1,17 @@
-// The FRATX1 output channels of Table 4-5 (15 IPLOT groups, four curves each).
+// The FRATX1 output channels of Table 4-5 (15 IPLOT groups, four curves each), and two
+// groups more for each lading slot beyond its four (a vehicle file's, docs/vehicle.md).
 // Titles follow the legends of Figures 4.8 to 4.14 where they survive and the
 // table's rows otherwise. Kinematics use the conventions of docs/model.md:
 // roll dz = +x.phi, dx = -z.phi; pitch dz = +y.theta; yaw dx = +y.alpha; the B
 // truck at y = +L/2.
 
 #include <array>
+#include <utility>
+
+#include <fmt/format.h>
 
 #include "frate/channels.hpp"
+#include "frate/errors.hpp"
 #include "frate/model.hpp"
 #include "vehicles/common/model_view.hpp"
 #include "vehicles/fratx1/fratx1.hpp"
@@ -108,18 +113,20 @@ double g11c4(const Model& m, const FrameView& f) { return carbody_x(m, f, -1, +h
 // c.g. (the "input") and the lading's response
 template <int I>
 double lad_z_input(const Model& m, const FrameView& f) {
-  return lading_point_z(core(m).lading[I - 1], reader(m, f, disp), coef(m, 8 + I) * disp(m, f, ETA1));
+  const LadingCore& l = core(m).lading[I - 1];  // COEF(8 + I) for I <= 4
+  return lading_point_z(l, reader(m, f, disp), l.c_z * disp(m, f, ETA1));
 }
 template <int I>
 double lad_z(const Model& m, const FrameView& f) { return disp(m, f, view::lading_dof(m, I, 0)); }
 template <int I>
 double lad_x_input(const Model& m, const FrameView& f) {
-  return lading_point_x(core(m).lading[I - 1], reader(m, f, disp), coef(m, 14 + I) * disp(m, f, ETA1));
+  const LadingCore& l = core(m).lading[I - 1];  // COEF(14 + I) for I <= 4
+  return lading_point_x(l, reader(m, f, disp), l.c_x * disp(m, f, ETA1));
 }
 template <int I>
 double lad_x(const Model& m, const FrameView& f) { return disp(m, f, view::lading_dof(m, I, 1)); }
 
-const std::array<Channel, 60> table{{
+const std::array<Channel, 60> table_4{{
     {1, 1, "g01c1_vertical_input_b_left", "VERTICAL INPUT, B TRUCK, LEFT SIDE, INCHES", "in", g1c1},
     {1, 2, "g01c2_crosslevel_input_b", "CROSS LEVEL INPUT, B TRUCK, INCHES", "in", g1c2},
     {1, 3, "g01c3_vertical_input_a_left", "VERTICAL INPUT, A TRUCK, LEFT SIDE, INCHES", "in", g1c3},
@@ -200,9 +207,46 @@ constexpr std::array<std::string_view, 15> titles{
     "CG MOTIONS OF LADING NO 4.",
 };
 
+// ---- lading slots beyond the four of Table 4-5: two groups each (docs/vehicle.md) ----------
+
+/// The channel functions of lading slot I (1-based): c.g. motions, then corner accelerations.
+struct LadingFns {
+  double (*f[6])(const Model&, const FrameView&);
+};
+template <std::size_t... I>
+constexpr std::array<LadingFns, sizeof...(I)> make_lading_fns(std::index_sequence<I...>) {
+  return {{LadingFns{{lad_z_input<I + 1>, lad_z<I + 1>, lad_x_input<I + 1>, lad_x<I + 1>, corner_z_acc<I + 1>,
+                      corner_x_acc<I + 1>}}...}};
+}
+constexpr auto lading_fns = make_lading_fns(std::make_index_sequence<max_lading_slots>{});
+
 }  // namespace
 
-std::span<const Channel> fratx1_channels() { return table; }
+void fill_fratx1_channels(Fratx1Layout& t, int slots) {
+  t.channels.assign(table_4.begin(), table_4.end());
+  t.titles.assign(titles.begin(), titles.end());
+  const auto keep = [&t](std::string s) -> std::string_view { return t.text.emplace_back(std::move(s)); };
+  for (int i = 5; i <= slots; ++i) {
+    const LadingFns& fn = lading_fns[static_cast<std::size_t>(i - 1)];
+    const int g = fratx1_lading_group(i);
+    t.titles.push_back(keep(fmt::format("CG MOTIONS OF LADING NO {}.", i)));
+    t.titles.push_back(keep(fmt::format("ACCEL. AT CORNER OF LADING NO {}", i)));
+    const auto add = [&](int group, int curve, std::string key, std::string title, std::string_view unit, int f) {
+      t.channels.push_back({group, curve, keep(fmt::format("g{:02}c{}_{}", group, curve, key)), keep(std::move(title)),
+                            unit, fn.f[f]});
+    };
+    add(g, 1, fmt::format("lading{}_z_input", i), "Z INPUT, INCHES.", "in", 0);
+    add(g, 2, fmt::format("lading{}_z", i), "Z RESPONSE, INCHES.", "in", 1);
+    add(g, 3, fmt::format("lading{}_x_input", i), "X INPUT, INCHES.", "in", 2);
+    add(g, 4, fmt::format("lading{}_x", i), "X RESPONSE, INCHES.", "in", 3);
+    add(g + 1, 1, fmt::format("z_acc_lading{}_corner", i), fmt::format("Z ACCEL. CORNER LADING NO {}, G'S", i), "g", 4);
+    add(g + 1, 2, fmt::format("x_acc_lading{}_corner", i), fmt::format("X ACCEL. CORNER LADING NO {}, G'S", i), "g", 5);
+  }
+}
+
+int fratx1_lading_group(int lading) { return lading <= 4 ? 11 + lading : 16 + 2 * (lading - 5); }
+
+std::span<const Channel> fratx1_channels() { return table_4; }
 std::span<const std::string_view> fratx1_group_titles() { return titles; }
 
 }  // namespace frate::vehicles

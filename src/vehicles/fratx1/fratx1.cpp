@@ -4,6 +4,10 @@
 #include "vehicles/fratx1/fratx1.hpp"
 
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -20,15 +24,12 @@ namespace frate::vehicles {
 
 namespace {
 
-/// What every spring sees: the two trucks' attachment motions and each lading's
-/// relative deflection (carbody point - lading), z/x/φ and rates.
+/// What the trucks' springs see: the two trucks' attachment motions.
 struct Kinematics {
   elements::TruckKinematics truck[2];
-  double lad_d[4][3];   // filled for the model's ladings only
-  double lad_dd[4][3];
 };
 
-/// The springs' kinematics at y with the modal state (ek, ekd) and the rail sample.
+/// The trucks' springs' kinematics at y with the modal state (ek, ekd) and the rail sample.
 /// Always inlined (it has two callers): in derivatives() the Kinematics then stays local.
 [[gnu::always_inline]] inline void kinematics(const ModelCore& c, const TorsionMode& t, const double* y,
                                               const RailSample& r, double ek, double ekd, Kinematics& out) {
@@ -44,20 +45,27 @@ struct Kinematics {
     k.phi_cp = section_roll(dis, t.c_phi[b] * ek);
     k.phid_cp = section_roll(vel, t.c_phi[b] * ekd);
   }
-  for (int i = 0; i < c.n_lading; ++i) {
-    const LadingCore& l = c.lading[i];
-    const int iz = lading_dof(i), ix = iz + 1, ip = iz + 2;
-    // the 1981 slot slip: the X modal rate lands in the Z damper, the X damper has none
-    const double zcd = lading_point_z(l, vel, (t.slot_slip ? l.c_z - l.c_x : l.c_z) * ekd);
-    const double xcd = t.slot_slip ? vel(fx.x_c) - l.hl * vel(fx.phi_c) + l.dlad * vel(fx.alpha)
-                                   : lading_point_x(l, vel, l.c_x * ekd);
-    out.lad_d[i][0] = lading_point_z(l, dis, l.c_z * ek) - dis(iz);
-    out.lad_d[i][1] = lading_point_x(l, dis, l.c_x * ek) - dis(ix);
-    out.lad_d[i][2] = section_roll(dis, l.c_phi * ek) - dis(ip);
-    out.lad_dd[i][0] = zcd - vel(iz);
-    out.lad_dd[i][1] = xcd - vel(ix);
-    out.lad_dd[i][2] = section_roll(vel, l.c_phi * ekd) - vel(ip);
-  }
+}
+
+/// Lading i's relative deflections d and rates dd (carbody point - lading; z, x, φ) at y
+/// with the modal state (ek, ekd): computed lading by lading, so the derivative keeps no
+/// per-lading scratch whatever the number of ladings.
+[[gnu::always_inline]] inline void lading_kinematics(const LadingCore& l, const TorsionMode& t, int i,
+                                                     const double* y, double ek, double ekd, double (&d)[3],
+                                                     double (&dd)[3]) {
+  auto vel = [y](int k) { return y[2 * k]; };
+  auto dis = [y](int k) { return y[2 * k + 1]; };
+  const int iz = lading_dof(i), ix = iz + 1, ip = iz + 2;
+  // the 1981 slot slip: the X modal rate lands in the Z damper, the X damper has none
+  const double zcd = lading_point_z(l, vel, (t.slot_slip ? l.c_z - l.c_x : l.c_z) * ekd);
+  const double xcd = t.slot_slip ? vel(fx.x_c) - l.hl * vel(fx.phi_c) + l.dlad * vel(fx.alpha)
+                                 : lading_point_x(l, vel, l.c_x * ekd);
+  d[0] = lading_point_z(l, dis, l.c_z * ek) - dis(iz);
+  d[1] = lading_point_x(l, dis, l.c_x * ek) - dis(ix);
+  d[2] = section_roll(dis, l.c_phi * ek) - dis(ip);
+  dd[0] = zcd - vel(iz);
+  dd[1] = xcd - vel(ix);
+  dd[2] = section_roll(vel, l.c_phi * ekd) - vel(ip);
 }
 
 /// The FRATX1 equations of motion from the force table (model.hpp), in dydt.
@@ -130,8 +138,11 @@ void Fratx1::derivatives(const Model& m, const Memory& mem, double t, const doub
   truck_springs(c_, mem, k.truck, ws);
 
   // ladings: springs at the lading c.g., forces on the lading
-  for (int i = 0; i < c_.n_lading; ++i)
-    lading_springs(c_.lading[i], k.lad_d[i], k.lad_dd[i], ws.force.data() + lading_force(i));
+  for (int i = 0; i < c_.n_lading; ++i) {
+    double d[3], dd[3];
+    lading_kinematics(c_.lading[i], t_, i, y, ek, ekd, d, dd);
+    lading_springs(c_.lading[i], d, dd, ws.force.data() + lading_force(i));
+  }
 
   eom(c_, t_, y, ws.force.data(), ws.rail.creep.data(), dydt);
 }
@@ -147,8 +158,11 @@ Energy Fratx1::energy(const Model& m, const State& s, double t) const {
   Kinematics k;
   kinematics(c_, t_, y, r, y[2 * fx.eta + 1], y[2 * fx.eta], k);
   for (int b = 0; b < 2; ++b) e.elastic += elements::truck_energy(c_.truck[b], k.truck[b], truck_memory(s.memory, b));
-  double unused[3];
-  for (int i = 0; i < c_.n_lading; ++i) lading_springs(c_.lading[i], k.lad_d[i], k.lad_dd[i], unused, &e.elastic);
+  for (int i = 0; i < c_.n_lading; ++i) {
+    double d[3], dd[3], unused[3];
+    lading_kinematics(c_.lading[i], t_, i, y, y[2 * fx.eta + 1], y[2 * fx.eta], d, dd);
+    lading_springs(c_.lading[i], d, dd, unused, &e.elastic);
+  }
   return e;
 }
 
@@ -247,8 +261,8 @@ std::vector<BranchState> Fratx1::equilibrium_branches(const Model& m, const Stat
 std::vector<VehicleEvent> Fratx1::events(const Model& m) const { return two_truck_events(m, c_); }
 
 std::span<const int> Fratx1::separating_springs() const { return separating; }
-std::span<const Channel> Fratx1::channels() const { return fratx1_channels(); }
-std::span<const std::string_view> Fratx1::group_titles() const { return fratx1_group_titles(); }
+std::span<const Channel> Fratx1::channels() const { return layout_->channels; }
+std::span<const std::string_view> Fratx1::group_titles() const { return layout_->titles; }
 
 namespace {
 
@@ -260,11 +274,65 @@ constexpr std::string_view points[] = {
     "carbody.floor_end.B",    "carbody.floor_end.A",
 };
 
+constexpr ChannelRole criteria_roles[] = {
+    {"carbody_vertical_acc", "B", "6.3", "carbody vertical acceleration over the B truck"},
+    {"carbody_vertical_acc", "A", "6.4", "carbody vertical acceleration over the A truck"},
+    {"carbody_lateral_acc", "B_bottom", "7.2", "carbody lateral acceleration, centre-plate plane at B"},
+    {"carbody_lateral_acc", "B_top", "7.3", "carbody lateral acceleration, top at B"},
+    {"carbody_lateral_acc", "A_top", "7.4", "carbody lateral acceleration, top at A"},
+    {"truck_vertical_acc", "B", "6.1", "truck B c.g. vertical acceleration"},
+    {"truck_vertical_acc", "A", "6.2", "truck A c.g. vertical acceleration"},
+    {"truck_lateral_acc", "B", "7.1", "truck B c.g. lateral acceleration"},
+    {"lading_corner_vertical_acc", "L1", "8.1", "lading 1 corner (BX, BY, BZ) vertical acceleration", 1},
+    {"lading_corner_lateral_acc", "L1", "9.1", "lading 1 corner (BX, BY, BZ) lateral acceleration", 1},
+    {"lading_corner_vertical_acc", "L2", "8.2", "lading 2 corner (BX, BY, BZ) vertical acceleration", 2},
+    {"lading_corner_lateral_acc", "L2", "9.2", "lading 2 corner (BX, BY, BZ) lateral acceleration", 2},
+    {"lading_corner_vertical_acc", "L3", "8.3", "lading 3 corner (BX, BY, BZ) vertical acceleration", 3},
+    {"lading_corner_lateral_acc", "L3", "9.3", "lading 3 corner (BX, BY, BZ) lateral acceleration", 3},
+    {"lading_corner_vertical_acc", "L4", "8.4", "lading 4 corner (BX, BY, BZ) vertical acceleration", 4},
+    {"lading_corner_lateral_acc", "L4", "9.4", "lading 4 corner (BX, BY, BZ) lateral acceleration", 4},
+};
+
+Fratx1Layout make_layout(int slots) {
+  Fratx1Layout t;
+  fill_fratx1_channels(t, slots);
+  t.roles.assign(std::begin(criteria_roles), std::end(criteria_roles));
+  t.points.assign(std::begin(points), std::end(points));
+  const auto keep = [&t](std::string s) -> std::string_view { return t.text.emplace_back(std::move(s)); };
+  const auto before_ends = t.points.end() - 2;  // the car ends stay last
+  std::vector<std::string_view> more;
+  for (int i = 5; i <= slots; ++i) {
+    const int g = fratx1_lading_group(i) + 1;  // its corner accelerations
+    for (const char* dir : {"vertical", "lateral"}) {
+      const std::string_view ch = keep(fmt::format("{}.{}", g, dir[0] == 'v' ? 1 : 2));
+      t.roles.push_back({keep(fmt::format("lading_corner_{}_acc", dir)), keep(fmt::format("L{}", i)), ch,
+                         keep(fmt::format("lading {} corner (BX, BY, BZ) {} acceleration", i, dir)), i});
+    }
+    more.push_back(keep(fmt::format("lading{}.attachment", i)));
+    more.push_back(keep(fmt::format("lading{}.corner", i)));
+  }
+  t.points.insert(before_ends, more.begin(), more.end());
+  return t;
+}
+
 }  // namespace
 
-Fratx1::Fratx1(ModelCore core, TorsionMode mode, FloorEnds ends) : c_(core), t_(mode), ends_(ends) {
+const Fratx1Layout& fratx1_layout(int slots) {
+  if (slots < 4 || slots > max_lading_slots)
+    throw Error(fmt::format("FRATX1 carries 4 to {} lading slots, not {}", max_lading_slots, slots));
+  // one layout per slot count, made on first use and kept: the models' channels name it
+  static std::mutex mutex;
+  static std::map<int, std::unique_ptr<const Fratx1Layout>> layouts;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<const Fratx1Layout>& l = layouts[slots];
+  if (!l) l = std::make_unique<const Fratx1Layout>(make_layout(slots));
+  return *l;
+}
+
+Fratx1::Fratx1(ModelCore core, TorsionMode mode, FloorEnds ends)
+    : c_(std::move(core)), t_(mode), ends_(ends), layout_(&fratx1_layout(static_cast<int>(c_.lading.size()))) {
   // a car end the deck does not place (OR(1) B, OR(2) A of 0) is not a point
-  for (const std::string_view p : points)
+  for (const std::string_view p : layout_->points)
     if (!(p == "carbody.floor_end.B" && ends_.y[0] == 0.0) && !(p == "carbody.floor_end.A" && ends_.y[1] == 0.0))
       point_names_.push_back(p);
 }
@@ -338,27 +406,6 @@ std::span<const double> Fratx1::listed_mode_shape() const {
   return t_.coef;  // zeros without the mode, as the 1981 listing prints them
 }
 
-namespace {
-constexpr ChannelRole criteria_roles[] = {
-    {"carbody_vertical_acc", "B", "6.3", "carbody vertical acceleration over the B truck"},
-    {"carbody_vertical_acc", "A", "6.4", "carbody vertical acceleration over the A truck"},
-    {"carbody_lateral_acc", "B_bottom", "7.2", "carbody lateral acceleration, centre-plate plane at B"},
-    {"carbody_lateral_acc", "B_top", "7.3", "carbody lateral acceleration, top at B"},
-    {"carbody_lateral_acc", "A_top", "7.4", "carbody lateral acceleration, top at A"},
-    {"truck_vertical_acc", "B", "6.1", "truck B c.g. vertical acceleration"},
-    {"truck_vertical_acc", "A", "6.2", "truck A c.g. vertical acceleration"},
-    {"truck_lateral_acc", "B", "7.1", "truck B c.g. lateral acceleration"},
-    {"lading_corner_vertical_acc", "L1", "8.1", "lading 1 corner (BX, BY, BZ) vertical acceleration", 1},
-    {"lading_corner_lateral_acc", "L1", "9.1", "lading 1 corner (BX, BY, BZ) lateral acceleration", 1},
-    {"lading_corner_vertical_acc", "L2", "8.2", "lading 2 corner (BX, BY, BZ) vertical acceleration", 2},
-    {"lading_corner_lateral_acc", "L2", "9.2", "lading 2 corner (BX, BY, BZ) lateral acceleration", 2},
-    {"lading_corner_vertical_acc", "L3", "8.3", "lading 3 corner (BX, BY, BZ) vertical acceleration", 3},
-    {"lading_corner_lateral_acc", "L3", "9.3", "lading 3 corner (BX, BY, BZ) lateral acceleration", 3},
-    {"lading_corner_vertical_acc", "L4", "8.4", "lading 4 corner (BX, BY, BZ) vertical acceleration", 4},
-    {"lading_corner_lateral_acc", "L4", "9.4", "lading 4 corner (BX, BY, BZ) lateral acceleration", 4},
-};
-}  // namespace
-
-std::span<const ChannelRole> Fratx1::criteria_channels() const { return criteria_roles; }
+std::span<const ChannelRole> Fratx1::criteria_channels() const { return layout_->roles; }
 
 }  // namespace frate::vehicles

@@ -1,6 +1,7 @@
 #pragma once
 // FRATX1 (Section 4): the boxcar. Two trucks, a rigid carbody with its first torsion
-// mode (Table 4-6), up to four ladings on the carbody. DOF layout in frate/model.hpp.
+// mode (Table 4-6), its ladings on the carbody (four slots in a deck, up to max_lading_slots
+// in a vehicle file). DOF layout in frate/model.hpp.
 //
 // Carbody points (shared/manual/reconstruction/FRATX1.md §5, §6), each a linear form in the DOFs, so the
 // same function gives displacement, velocity or acceleration (Q reads the DOF's value,
@@ -15,8 +16,11 @@
 // η* = η, or the lagged modal state when the compat switch asks.
 
 #include <array>
+#include <deque>
+#include <string>
 #include <vector>
 
+#include "frate/channels.hpp"
 #include "frate/model.hpp"
 #include "frate/vehicle.hpp"
 #include "frate/vehicle_registry.hpp"
@@ -88,6 +92,24 @@ double carbody_x_at(const ModelCore& c, int b, double z, Q q, double modal) {
   return q(fx.x_c) - z * q(fx.phi_c) + s * c.half_l * q(fx.alpha) + modal;
 }
 
+/// What a FRATX1 model with `slots` lading slots names (4 for a deck): its channels (Table
+/// 4-5's 60, then two groups per slot i > 4, fratx1_lading_group), group titles, criteria
+/// roles and named points. Made once per slot count and kept (vehicles/fratx1/fratx1.cpp).
+struct Fratx1Layout {
+  std::vector<Channel> channels;
+  std::vector<std::string_view> titles;
+  std::vector<ChannelRole> roles;
+  std::vector<std::string_view> points;
+  std::deque<std::string> text;  // what the views above name beyond the static tables
+};
+/// Throws Error unless 4 <= slots <= max_lading_slots.
+const Fratx1Layout& fratx1_layout(int slots);
+/// The channels and titles of `slots` slots into t (vehicles/fratx1/channels.cpp).
+void fill_fratx1_channels(Fratx1Layout& t, int slots);
+/// The group of lading i's (1-based) c.g. motions: 12..15 (Table 4-5) for i <= 4, else
+/// 16 + 2(i - 5), its corner accelerations in the next group (groups 8, 9 for i <= 4).
+int fratx1_lading_group(int lading);
+
 class Fratx1 final : public Vehicle {
  public:
   Fratx1(ModelCore core, TorsionMode mode, FloorEnds ends);
@@ -126,6 +148,7 @@ class Fratx1 final : public Vehicle {
   ModelCore c_;
   TorsionMode t_;
   FloorEnds ends_;
+  const Fratx1Layout* layout_;
   std::vector<std::string_view> point_names_;
 };
 
