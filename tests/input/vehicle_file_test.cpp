@@ -263,16 +263,17 @@ TEST(VehicleFileErrors, BodyWithNoConnection) {
             "roll supports");
 }
 
-TEST(VehicleFileErrors, AFifthLadingIsToldAtItsTable) {
-  // the boxcar file has four; a fifth [[lading]] is refused at its header line
+TEST(VehicleFile, AFifthLadingIsASlotMore) {
+  // the boxcar file has four; a fifth [[lading]] makes five slots (tests/input/vehicle_ladings_test.cpp)
   std::string t = boxcar_text();
-  const int line = static_cast<int>(std::count(t.begin(), t.end(), '\n')) + 1;
   t += "[[lading]]\nmass = 19.43\nroll_inertia = 1.71e4\ncg = { x = 0.0, y = 0.0, z = 30.0 }\n"
        "vertical = { k = 6.21e4 }\nlateral = { k = 6.9e3 }\nroll = { k = 1.14e8 }\n";
-  EXPECT_EQ(testing::error_of([&] { (void)parse_vehicle_file(t, "car.toml"); }),
-            fmt::format("car.toml:{}:1: group lading[5]: lading 5 is one too many: a vehicle file carries at most 4 "
-                        "ladings, the FRATX1 model's lading DOFs and channel groups 12-15 (docs/vehicle.md)",
-                        line));
+  const Input in = parse_vehicle_file(t, "car.toml");
+  EXPECT_EQ(in.vehic.lading_slots(), 5);
+  EXPECT_EQ(in.vehic.klad.size(), 15u);
+  EXPECT_DOUBLE_EQ(in.vehic.hl[4], 30.0);
+  EXPECT_EQ(in.contrl.iplot.size(), 17u);  // groups 16, 17: lading 5's
+  EXPECT_EQ(read_input(boxcar_path).vehic.lading_slots(), 4);
 }
 
 TEST(VehicleFileErrors, TruckTypeThatDoesNotExist) {

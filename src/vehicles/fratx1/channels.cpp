@@ -6,12 +6,12 @@
 // truck at y = +L/2.
 
 #include <array>
+#include <string>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "frate/channels.hpp"
-#include "frate/errors.hpp"
 #include "frate/model.hpp"
 #include "vehicles/common/model_view.hpp"
 #include "vehicles/fratx1/fratx1.hpp"
