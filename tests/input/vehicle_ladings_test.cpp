@@ -13,6 +13,7 @@
 
 #include "frate/channels.hpp"
 #include "frate/compat.hpp"
+#include "frate/criteria.hpp"
 #include "frate/errors.hpp"
 #include "frate/input.hpp"
 #include "frate/linear_model.hpp"
@@ -161,6 +162,9 @@ TEST(VehicleLadings, ARunWritesTheChannelsOfLadingsFiveAndSix) {
   EXPECT_NE(std::find_if(roles.begin(), roles.end(),
                          [](const ChannelRole& c) { return c.where == "L6" && c.channel == "19.2" && c.lading == 6; }),
             roles.end());
+  const auto q = criteria::resolve_quantity(m, "lading_corner_lateral_acc.L6");
+  ASSERT_EQ(q.size(), 1u);
+  EXPECT_EQ(q[0].unit, "g");
   // the named points
   const auto points = m.vehicle->point_names();
   EXPECT_NE(std::find(points.begin(), points.end(), "lading6.corner"), points.end());
