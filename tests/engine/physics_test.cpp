@@ -58,7 +58,7 @@ Input conservative_deck() {
   in.vehic.clsb = in.vehic.clsa = 0.0;
   in.vehic.klsb = in.vehic.klsa = 0.0;
   in.vehic.chsb = in.vehic.chsa = 0.0;
-  in.vehic.clad.fill(0.0);
+  in.vehic.clad.assign(in.vehic.clad.size(), 0.0);
   in.modal.zeta[0] = 0.0;
   return in;
 }
@@ -255,7 +255,7 @@ std::array<double, 3> fratf1_energy_run(bool dampers, double h, double t_end) {
     in.vehic.ccp6 = in.vehic.ccp12 = in.vehic.clsb = in.vehic.clsa = 0.0;
     in.vehic.klsb = in.vehic.klsa = 0.0;
     in.vehic.xzcmom = in.vehic.xrcmom = 0.0;
-    in.vehic.clad.fill(0.0);
+    in.vehic.clad.assign(in.vehic.clad.size(), 0.0);
     in.modal.zeta.fill(0.0);
   }
   const Model m = build_model(in, compat_profile(Fidelity::documented, vehicle_kind_id("FRATF1")));
