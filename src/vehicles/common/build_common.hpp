@@ -17,8 +17,8 @@ constexpr double pi = 3.14159265358979323846;
 void require_positive(double v, const char* name);
 
 /// The number of ladings n (MLAD(1..n) > 0, numbered from 1), each with INLAD and its
-/// vertical KLAD > 0. `max_lading` is how many the configuration carries (FRATX1 4;
-/// FRATF1 2 per trailer NMAS includes). Throws ModelError otherwise.
+/// vertical KLAD > 0. `max_lading` is how many the configuration carries (FRATX1 its
+/// lading slots, 4 in a deck; FRATF1 2 per trailer NMAS includes). Throws ModelError otherwise.
 int count_ladings(const Vehic& v, int max_lading);
 
 /// Truck B (b = 0: springs 1-6) or A (b = 1: 7-12) with the CompatProfile's truck switches;

@@ -1,8 +1,8 @@
 #pragma once
 // What both vehicles are made of: two trucks (the one truck model), a carbody on their
-// centre plates and its sprung ladings (4 slots in a deck, N in a vehicle file). Built by each vehicle's builder, read-only
-// afterwards. Program-specific parts (FRATX1's torsion mode, FRATF1's flatcar modes and
-// trailers) live in the vehicle's own folder.
+// centre plates and its sprung ladings (4 slots in a deck, N in a vehicle file). Built by
+// each vehicle's builder, read-only afterwards. Program-specific parts (FRATX1's torsion
+// mode, FRATF1's flatcar modes and trailers) live in the vehicle's own folder.
 
 #include <array>
 #include <vector>
