@@ -49,6 +49,24 @@ struct WheelsetDescription : VehicleDescription {
   double k_lateral = 0.0, c_lateral = 0.0;  // wheelset to frame, lb/in, lb·s/in
   double k_yaw = 0.0, c_yaw = 0.0;          // lb·in/rad, lb·in·s/rad
   double y0_in = 0.0, psi0_rad = 0.0;       // the run's initial perturbation (from rest)
+  /// A two-axle truck (docs/hunting.md §1.1): two such wheelsets at x = ±a under a truck
+  /// frame with lateral y_f and yaw ψ_f, on primary springs to the frame, the frame on
+  /// secondary springs to a carbody moving at V. Without it: one wheelset on the
+  /// [suspension] springs above (then k_lateral… are the wheelset's, else unused).
+  struct Truck {
+    double frame_weight_lb = 0.0;       // W_f: the frame's mass is W_f/g
+    double frame_yaw_inertia = 0.0;     // I_f, lb·in·s²
+    double semi_wheelbase_in = 0.0;     // a: wheelsets at x = +a (leading) and -a
+    double k_py = 0.0, c_py = 0.0;      // primary lateral per wheelset, lb/in, lb·s/in
+    double k_px = 0.0, c_px = 0.0;      // primary longitudinal per axle box, lb/in, lb·s/in
+    double half_spacing_in = 0.0;       // b: the axle boxes at ±b, so kψp = 2·k_px·b²
+    double k_sy = 0.0, c_sy = 0.0;      // secondary lateral, frame to carbody, lb/in, lb·s/in
+    double k_spsi = 0.0, c_spsi = 0.0;  // secondary yaw, lb·in/rad, lb·in·s/rad
+    double frame_mass(double g) const { return frame_weight_lb / g; }
+    double k_ppsi() const { return 2.0 * k_px * half_spacing_in * half_spacing_in; }
+    double c_ppsi() const { return 2.0 * c_px * half_spacing_in * half_spacing_in; }
+  };
+  std::optional<Truck> truck;
 
   double mass() const { return weight_lb / gravity_in_s2; }
 };

@@ -124,7 +124,7 @@ const toml::table* table_of(const TomlReader& rd, const toml::table& doc, std::s
 Input parse_wheelset_file(std::string_view text, const std::string& file) {
   const TomlReader rd{file};
   const toml::table doc = parse_toml(text, file);
-  const Keys top = {"wheelset", "contact", "creep", "flange", "suspension", "run"};
+  const Keys top = {"wheelset", "contact", "creep", "flange", "suspension", "truck", "run"};
   Section(rd, &doc, "", top);  // unknown top-level tables
   auto d = std::make_shared<WheelsetDescription>();
 
@@ -205,6 +205,31 @@ Input parse_wheelset_file(std::string_view text, const std::string& file) {
   d->k_yaw = s.number("yaw_stiffness", 0.0, false);
   d->c_lateral = s.number("lateral_damping", 0.0, false);
   d->c_yaw = s.number("yaw_damping", 0.0, false);
+
+  if (const toml::table* tt = table_of(rd, doc, "truck", false)) {
+    const Section t(rd, tt, "truck",
+                    {"frame_weight", "frame_yaw_inertia", "semi_wheelbase", "primary_lateral_stiffness",
+                     "primary_lateral_damping", "primary_longitudinal_stiffness", "primary_longitudinal_damping",
+                     "primary_half_spacing", "secondary_lateral_stiffness", "secondary_lateral_damping",
+                     "secondary_yaw_stiffness", "secondary_yaw_damping"});
+    if (const toml::node* n = doc.get("suspension"))
+      throw rd.error(n->source(), "", "suspension",
+                     "with a [truck] the wheelsets are held by its primary springs: give no [suspension]");
+    WheelsetDescription::Truck tr;
+    tr.frame_weight_lb = t.number("frame_weight", std::nullopt, true);
+    tr.frame_yaw_inertia = t.number("frame_yaw_inertia", std::nullopt, true);
+    tr.semi_wheelbase_in = t.number("semi_wheelbase", std::nullopt, true);
+    tr.k_py = t.number("primary_lateral_stiffness", std::nullopt, true);
+    tr.c_py = t.number("primary_lateral_damping", 0.0, false);
+    tr.k_px = t.number("primary_longitudinal_stiffness", std::nullopt, true);
+    tr.c_px = t.number("primary_longitudinal_damping", 0.0, false);
+    tr.half_spacing_in = t.number("primary_half_spacing", std::nullopt, true);
+    tr.k_sy = t.number("secondary_lateral_stiffness", 0.0, false);
+    tr.c_sy = t.number("secondary_lateral_damping", 0.0, false);
+    tr.k_spsi = t.number("secondary_yaw_stiffness", 0.0, false);
+    tr.c_spsi = t.number("secondary_yaw_damping", 0.0, false);
+    d->truck = tr;
+  }
 
   Input in;
   in.program = vehicle_kind_id("WHEELSET");

@@ -144,5 +144,27 @@ TEST(EngineAllocation, TheWheelsetLoopAllocatesNothing) {
   EXPECT_EQ(allocations.load() - before, 0);
 }
 
+// the two-axle truck of the same kind (docs/hunting.md §1.1): its steps, unstable above the
+// critical speed, allocate nothing
+TEST(EngineAllocation, TheTwoAxleTruckLoopAllocatesNothing) {
+  class Nothing final : public StepObserver {
+    void on_frame(long, const FrameView&) override {}
+  } nothing;
+  Input in = read_input(FRATE_SOURCE_DIR "/examples/vehicles/two-axle-truck.toml");
+  in.excit.tspeed = 300.0;
+  in.excit.taccel = -10.0;
+  in.contrl.stoptm = 0.5;
+  const Model m = build_model(in, compat_profile(Fidelity::documented, in.program));
+  ASSERT_EQ(m.n_state(), 12);
+  State s0;
+  s0.y.assign(12, 0.0);
+  s0.y[1] = 0.1;
+  s0.y[9] = 0.05;
+  Simulator sim(m, s0);
+  const long before = allocations.load();
+  EXPECT_TRUE(sim.advance_to(m.n_steps, nothing));
+  EXPECT_EQ(allocations.load() - before, 0);
+}
+
 }  // namespace
 }  // namespace frate

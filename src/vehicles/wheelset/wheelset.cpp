@@ -49,9 +49,8 @@ Wheelset::Wheelset(const WheelsetDescription& d, contact::ContactGeometry geomet
       v0_(v0_in_s),
       a_(a_in_s2) {}
 
-double Wheelset::forces(double t, const double* y, double* force) const noexcept {
-  const double v = speed_in_s(t);
-  const double yd = y[0], u = y[1], psid = y[2], psi = y[3];
+double Wheelset::wheelset_contact_forces(double v, const double* w, double* force) const noexcept {
+  const double yd = w[0], u = w[1], psid = w[2], psi = w[3];
   const contact::ContactPoint p = geometry_.at(u);
   const double r0 = d_.r0_in, l0 = d_.l0_in;
   const contact::Creepages left{-l0 * psid / v - (p.r_left_in - r0) / r0, yd / v - psi,
@@ -75,12 +74,35 @@ double Wheelset::forces(double t, const double* y, double* force) const noexcept
   force[mz_spin] = fl.mz_lb_in + fr.mz_lb_in;
   force[f_flange] = flange_.force(u, yd);
   force[f_gravity] = d_.gravitational_stiffness ? gravity_force(p) : 0.0;
-  force[f_lateral_suspension] = -d_.k_lateral * u - d_.c_lateral * yd;
-  force[m_yaw_suspension] = -d_.k_yaw * psi - d_.c_yaw * psid;
   const auto slip = [](const contact::CreepForces& f, const contact::Creepages& s) {
     return f.fx_lb * s.xi_x + f.fy_lb * s.xi_y + f.mz_lb_in * s.phi_per_in;
   };
   return v * (slip(fl, left) + slip(fr, right));
+}
+
+double Wheelset::forces(double t, const double* y, double* force) const noexcept {
+  const double v = speed_in_s(t);
+  if (!d_.truck) {
+    const double power = wheelset_contact_forces(v, y, force);
+    force[f_lateral_suspension] = -d_.k_lateral * y[1] - d_.c_lateral * y[0];
+    force[m_yaw_suspension] = -d_.k_yaw * y[3] - d_.c_yaw * y[2];
+    return power;
+  }
+  const WheelsetDescription::Truck& tr = *d_.truck;
+  const double* fr = y + 8;  // the frame: ẏf, yf, ψ̇f, ψf
+  const double k_psi = tr.k_ppsi(), c_psi = tr.c_ppsi();
+  double power = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const double x = i == 0 ? tr.semi_wheelbase_in : -tr.semi_wheelbase_in;
+    const double* w = y + 4 * i;
+    double* f = force + wheelset_forces * i;
+    power += wheelset_contact_forces(v, w, f);
+    f[f_lateral_suspension] = -tr.k_py * (w[1] - fr[1] - x * fr[3]) - tr.c_py * (w[0] - fr[0] - x * fr[2]);
+    f[m_yaw_suspension] = -k_psi * (w[3] - fr[3]) - c_psi * (w[2] - fr[2]);
+  }
+  force[f_lateral_secondary] = -tr.k_sy * fr[1] - tr.c_sy * fr[0];
+  force[m_yaw_secondary] = -tr.k_spsi * fr[3] - tr.c_spsi * fr[2];
+  return power;
 }
 
 void Wheelset::derivatives(const Model& m, const Memory&, double t, const double* y, double* dydt,
@@ -90,37 +112,70 @@ void Wheelset::derivatives(const Model& m, const Memory&, double t, const double
   rates_from_forces(m, y, ws.force.data(), nullptr, dydt);
 }
 
-void Wheelset::rates_from_forces(const Model& m, const double* y, const double* f, const double*,
+void Wheelset::rates_from_forces(const Model& m, const double* y, const double* force, const double*,
                                  double* dydt) const {
-  dydt[0] = (f[fy_left] + f[fy_right] + f[f_flange] + f[f_gravity] + f[f_lateral_suspension]) / m.mass[0];
-  dydt[1] = y[0];
-  dydt[2] = (d_.l0_in * (f[fx_right] - f[fx_left]) + f[mz_spin] + f[m_yaw_suspension]) / m.mass[1];
-  dydt[3] = y[2];
+  const int n_wheelsets = d_.truck ? 2 : 1;
+  double frame_lateral = 0.0, frame_yaw = 0.0;
+  for (int i = 0; i < n_wheelsets; ++i) {
+    const double* f = force + wheelset_forces * i;
+    const int s = 4 * i;
+    dydt[s] = (f[fy_left] + f[fy_right] + f[f_flange] + f[f_gravity] + f[f_lateral_suspension]) / m.mass[2 * i];
+    dydt[s + 1] = y[s];
+    dydt[s + 2] = (d_.l0_in * (f[fx_right] - f[fx_left]) + f[mz_spin] + f[m_yaw_suspension]) / m.mass[2 * i + 1];
+    dydt[s + 3] = y[s + 2];
+    if (d_.truck) {  // the primary's reaction on the frame, the wheelset at x_i
+      const double x = i == 0 ? d_.truck->semi_wheelbase_in : -d_.truck->semi_wheelbase_in;
+      frame_lateral -= f[f_lateral_suspension];
+      frame_yaw -= x * f[f_lateral_suspension] + f[m_yaw_suspension];
+    }
+  }
+  if (!d_.truck) return;
+  dydt[8] = (frame_lateral + force[f_lateral_secondary]) / m.mass[4];
+  dydt[9] = y[8];
+  dydt[10] = (frame_yaw + force[m_yaw_secondary]) / m.mass[5];
+  dydt[11] = y[10];
 }
 
-State Wheelset::closed_form_statics(const Model&) const {
+State Wheelset::closed_form_statics(const Model& m) const {
   State s;
-  s.y.assign(4, 0.0);
+  s.y.assign(static_cast<std::size_t>(m.n_state()), 0.0);
   return s;
+}
+
+double Wheelset::gravity_potential(double u) const {
+  if (!d_.gravitational_stiffness) return 0.0;
+  constexpr int n = 64;  // -∫0^u F_grav dy by Simpson's rule, 64 panels
+  const double h = u / n;
+  const auto f = [&](double x) { return gravity_force(geometry_.at(x)); };
+  double sum = f(0.0) + f(u);
+  for (int i = 1; i < n; ++i) sum += (i % 2 == 1 ? 4.0 : 2.0) * f(i * h);
+  return -sum * h / 3.0;
 }
 
 Energy Wheelset::energy(const Model& m, const State& s, double) const {
   Energy e;
-  e.kinetic = 0.5 * (m.mass[0] * s.y[0] * s.y[0] + m.mass[1] * s.y[2] * s.y[2]);
-  e.elastic = 0.5 * (d_.k_lateral * s.y[1] * s.y[1] + d_.k_yaw * s.y[3] * s.y[3]) + flange_.energy(s.y[1]);
-  if (d_.gravitational_stiffness) {  // -∫0^y F_grav dy by Simpson's rule, 64 panels
-    constexpr int n = 64;
-    const double h = s.y[1] / n;
-    const auto f = [&](double u) { return gravity_force(geometry_.at(u)); };
-    double sum = f(0.0) + f(s.y[1]);
-    for (int i = 1; i < n; ++i) sum += (i % 2 == 1 ? 4.0 : 2.0) * f(i * h);
-    e.gravity = -sum * h / 3.0;
+  const std::vector<double>& y = s.y;
+  if (!d_.truck) {
+    e.kinetic = 0.5 * (m.mass[0] * y[0] * y[0] + m.mass[1] * y[2] * y[2]);
+    e.elastic = 0.5 * (d_.k_lateral * y[1] * y[1] + d_.k_yaw * y[3] * y[3]) + flange_.energy(y[1]);
+    e.gravity = gravity_potential(y[1]);
+    return e;
   }
+  const WheelsetDescription::Truck& tr = *d_.truck;
+  for (int k = 0; k < 6; ++k) e.kinetic += 0.5 * m.mass[k] * y[2 * k] * y[2 * k];
+  for (int i = 0; i < 2; ++i) {
+    const double x = i == 0 ? tr.semi_wheelbase_in : -tr.semi_wheelbase_in;
+    const double dy = y[4 * i + 1] - y[9] - x * y[11], dpsi = y[4 * i + 3] - y[11];
+    e.elastic += 0.5 * (tr.k_py * dy * dy + tr.k_ppsi() * dpsi * dpsi) + flange_.energy(y[4 * i + 1]);
+    e.gravity += gravity_potential(y[4 * i + 1]);
+  }
+  e.elastic += 0.5 * (tr.k_sy * y[9] * y[9] + tr.k_spsi * y[11] * y[11]);
   return e;
 }
 
 std::vector<InitialDeflection> Wheelset::initial_deflections(const Model&, const State& s) const {
-  return {{"Y", s.y[1]}, {"PSI", s.y[3]}};
+  if (!d_.truck) return {{"Y", s.y[1]}, {"PSI", s.y[3]}};
+  return {{"Y1", s.y[1]}, {"PSI1", s.y[3]}, {"Y2", s.y[5]}, {"PSI2", s.y[7]}, {"YF", s.y[9]}, {"PSIF", s.y[11]}};
 }
 
 std::span<const Channel> Wheelset::channels() const { return table; }
@@ -180,13 +235,27 @@ Model build_wheelset(const Input& in, const CompatProfile& cp) {
   m.g = d->gravity_in_s2;
   m.n_modes = 0;
   m.n_lading = 0;
-  m.n_dof = 2;
-  m.n_springs = m.n_force = wheelset_forces;
   m.dof = DofIndex{};
-  m.dof_names = {"Y1", "PSI1"};
-  m.force_names = {"FX_L", "FX_R", "FY_L", "FY_R", "MZ_SPIN", "F_FLANGE", "F_GRAV", "F_LAT_SUSP", "M_YAW_SUSP"};
-  m.mass = {d->mass(), d->yaw_inertia};
-  m.rotational = {0, 1};
+  if (!d->truck) {
+    m.n_dof = 2;
+    m.n_springs = m.n_force = wheelset_forces;
+    m.dof_names = {"Y1", "PSI1"};
+    m.force_names = {"FX_L", "FX_R", "FY_L", "FY_R", "MZ_SPIN", "F_FLANGE", "F_GRAV", "F_LAT_SUSP", "M_YAW_SUSP"};
+    m.mass = {d->mass(), d->yaw_inertia};
+    m.rotational = {0, 1};
+  } else {  // two wheelsets (the leading at +a) and the truck frame (docs/hunting.md §1.1)
+    m.n_dof = 6;
+    m.n_springs = m.n_force = truck_forces;
+    m.dof_names = {"Y1", "PSI1", "Y2", "PSI2", "YF", "PSIF"};
+    for (const char* ws : {"1", "2"})
+      for (const char* f : {"FX_L", "FX_R", "FY_L", "FY_R", "MZ_SPIN", "F_FLANGE", "F_GRAV", "F_LAT_PRIM", "M_YAW_PRIM"})
+        m.force_names.push_back(fmt::format("{}{}", f, ws));
+    m.force_names.push_back("F_LAT_SEC");
+    m.force_names.push_back("M_YAW_SEC");
+    const double mf = d->truck->frame_mass(d->gravity_in_s2);
+    m.mass = {d->mass(), d->yaw_inertia, d->mass(), d->yaw_inertia, mf, d->truck->frame_yaw_inertia};
+    m.rotational = {0, 1, 0, 1, 0, 1};
+  }
   m.vehicle = std::make_shared<Wheelset>(desc, std::move(geometry), v0, a, polach);
   return m;
 }

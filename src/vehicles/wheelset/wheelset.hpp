@@ -12,6 +12,13 @@
 //   I·ψ̈ = l0·(Fx_R - Fx_L) + Mz_L + Mz_R - kψ·ψ - cψ·ψ̇
 //   F_grav = (W/2)·(tan(δ_R - φ) - tan(δ_L + φ))  when the switch is on, else 0
 // Creep forces are taken in the track plane (cos δ = 1), as the linear theory does.
+//
+// With a [truck] (docs/hunting.md §1.1): six DOFs, the leading wheelset (x = +a) at y[0..3],
+// the trailing (x = -a) at y[4..7], the frame at y[8] = ẏf, y[9] = yf, y[10] = ψ̇f,
+// y[11] = ψf. Each wheelset's suspension entries are then its primary forces:
+//   F_i = -kpy·(y_i - yf - x_i·ψf) - cpy·(ẏ_i - ẏf - x_i·ψ̇f),  M_i = -kψp·(ψ_i - ψf) - cψp·(ψ̇_i - ψ̇f)
+//   mf·ÿf = -F_1 - F_2 - ksy·yf - csy·ẏf
+//   If·ψ̈f = -x_1·F_1 - x_2·F_2 - M_1 - M_2 - ksψ·ψf - csψ·ψ̇f
 
 #include <array>
 #include <optional>
@@ -34,6 +41,9 @@ enum WheelsetForce : int {
   fx_left = 0, fx_right, fy_left, fy_right, mz_spin, f_flange, f_gravity, f_lateral_suspension, m_yaw_suspension,
   wheelset_forces
 };
+/// With a truck: the entries above for the leading wheelset (0..8), the trailing (9..17),
+/// then the secondary forces on the frame.
+enum TruckForce : int { f_lateral_secondary = 2 * wheelset_forces, m_yaw_secondary, truck_forces };
 
 /// What Polach's law takes besides μ: the ellipse at W/2, Kalker's coefficients, G.
 struct PolachSetup {
@@ -74,6 +84,11 @@ class Wheelset final : public Vehicle {
  private:
   /// F_grav at a contact: (W/2)·(tan(δ_R − φ) − tan(δ_L + φ)), lb.
   double gravity_force(const contact::ContactPoint& p) const noexcept;
+  /// One wheelset's creep, flange and gravity entries (not its suspension's) at its state
+  /// w = (ẏ, y, ψ̇, ψ) and speed v into f; returns their power in the slip.
+  double wheelset_contact_forces(double v, const double* w, double* f) const noexcept;
+  /// One wheelset's gravitational potential at its lateral displacement u (0 when off).
+  double gravity_potential(double u) const;
 
   WheelsetDescription d_;
   contact::ContactGeometry geometry_;
