@@ -120,19 +120,60 @@ TEST(WheelsetTruck, WithStiffPrimariesTheCriticalSpeedIsTheRigidTrucks) {
   EXPECT_GT(std::abs(flexible.critical->speed_mph - rigid), 0.05 * rigid);
 }
 
-TEST(WheelsetTruck, AStifferPrimaryYawRaisesTheCriticalSpeed) {
-  // Wickens (1965) and Knothe & Stichel §7: the yaw restraint of the wheelsets raises the
-  // critical speed (the single wheelset's rises with kψ, tests/vehicles/wheelset); for the truck
-  // over this range of kpx, below the rigid truck's
+// Wickens's single wheelset on springs ky, kψ (docs/hunting.md §4): its critical speed from
+// Routh–Hurwitz in closed form, mph
+double wickens_critical_mph(const WheelsetDescription& d, double ky, double kpsi) {
+  const double m = d.mass(), I = d.yaw_inertia, l0 = d.l0_in;
+  const double p = 2.0 * d.f22, q = 2.0 * d.f11 * l0 * l0, c = 2.0 * d.f11 * d.conicity * l0 / d.r0_in;
+  const double A = m * q + I * p, B = m * kpsi + I * ky, C = p * kpsi + q * ky, D = ky * kpsi + 2.0 * d.f22 * c;
+  const double u2 = ((m * I * C * C + A * A * D) / (A * C) - B) / (p * q);
+  return 1.0 / std::sqrt(u2) / 17.6;
+}
+
+TEST(WheelsetTruck, OnAStiffSecondaryEachWheelsetIsWickenssOnThePrimary) {
+  // the frame held (ksy, ksψ very large, damped): each wheelset is the single wheelset of §1
+  // on ky = kpy, kψ = kψp = 2·kpx·b², and Wickens's closed form gives its critical speed,
+  // which rises with kψ: 65.0, 109.8, 288.7 mph for kpx = 2.5e4, 5e4, 1e5 lb/in
   const Input base = read_input(truck_path);
   double prev = 0.0;
-  for (double kpx : {2.5e4, 5e4, 1e5, 2e5, 4e5}) {
+  for (double kpx : {2.5e4, 5e4, 1e5}) {
+    const Input in = with(base, [&](WheelsetDescription& d) {
+      d.truck->k_px = kpx;
+      d.truck->k_sy = 1e12;
+      d.truck->c_sy = 1e6;
+      d.truck->k_spsi = 1e15;
+      d.truck->c_spsi = 1e9;
+    });
+    const WheelsetDescription& d = *wheelset_description(in);
+    const double wickens = wickens_critical_mph(d, d.truck->k_py, d.truck->k_ppsi());
+    const LinearHunting h = linear_hunting(in, documented(), grid());
+    ASSERT_TRUE(h.critical.has_value()) << kpx;
+    EXPECT_NEAR(h.critical->speed_mph, wickens, 1e-3 * wickens) << kpx;
+    EXPECT_GT(wickens, 1.2 * prev);
+    prev = wickens;
+  }
+}
+
+TEST(WheelsetTruck, AStifferPrimaryYawRaisesTheCriticalSpeedOfTheSoftlyHeldTruck) {
+  // on the example's soft secondary the critical speed rises with the primary yaw
+  // restraint from a yaw-soft primary (the wheelsets' own yaw instability, as for the single
+  // wheelset whose critical speed rises with kψ) to an optimum near kpx = 2.5e4 lb/in, and falls
+  // beyond it towards the stiff-primary limit (96.5 mph at 1e8, the rigid truck's 76.3 with a
+  // stiff lateral primary too): 54.9, 65.2, 87.9, 113.1, 130.3 mph, then 111.7 at 1e5
+  const Input base = read_input(truck_path);
+  const auto critical = [&](double kpx) {
     const LinearHunting h =
         linear_hunting(with(base, [&](WheelsetDescription& d) { d.truck->k_px = kpx; }), documented(), grid());
-    ASSERT_TRUE(h.critical.has_value()) << kpx;
-    EXPECT_GT(h.critical->speed_mph, prev * 1.01) << kpx;
-    prev = h.critical->speed_mph;
+    EXPECT_TRUE(h.critical.has_value()) << kpx;
+    return h.critical ? h.critical->speed_mph : 0.0;
+  };
+  double prev = 0.0;
+  for (double kpx : {1e3, 2e3, 5e3, 1e4, 2e4}) {
+    const double v = critical(kpx);
+    EXPECT_GT(v, 1.02 * prev) << kpx;
+    prev = v;
   }
+  EXPECT_LT(critical(1e5), 0.9 * prev);  // past the optimum
 }
 
 TEST(WheelsetTruck, WithoutCreepAndDampersTheEnergyIsConserved) {
