@@ -199,6 +199,24 @@ PlotSpec hunting_plot(const LinearHunting& h, const std::string& title) {
   return p;
 }
 
+namespace {
+
+/// The wheelset's suspension, or the truck's (docs/hunting.md §1.1), for the report.
+std::string suspension_text(const WheelsetDescription& d) {
+  if (!d.truck)
+    return fmt::format("ky = {:g} lb/in, kψ = {:g} lb·in/rad, cy = {:g} lb·s/in, cψ = {:g} lb·in·s/rad", d.k_lateral,
+                       d.k_yaw, d.c_lateral, d.c_yaw);
+  const WheelsetDescription::Truck& t = *d.truck;
+  return fmt::format("two such wheelsets in a two-axle truck at ±a = ±{:g} in (frame W_f = {:g} lb, I_f = {:g} "
+                     "lb·in·s²; primary kpy = {:g} lb/in, cpy = {:g} lb·s/in, kpx = {:g} lb/in, cpx = {:g} lb·s/in per "
+                     "axle box at ±b = ±{:g} in, so kψp = {:g} lb·in/rad; secondary ksy = {:g} lb/in, csy = {:g} "
+                     "lb·s/in, ksψ = {:g} lb·in/rad, csψ = {:g} lb·in·s/rad)",
+                     t.semi_wheelbase_in, t.frame_weight_lb, t.frame_yaw_inertia, t.k_py, t.c_py, t.k_px, t.c_px,
+                     t.half_spacing_in, t.k_ppsi(), t.k_sy, t.c_sy, t.k_spsi, t.c_spsi);
+}
+
+}  // namespace
+
 std::string hunting_report(const Input& in, const HuntingOptions& o, const LinearHunting& h,
                            const NonlinearHunting* nl, const NonlinearOptions* nlo) {
   std::string md = fmt::format("# Hunting: {}\n\n", in.source);
@@ -211,13 +229,13 @@ std::string hunting_report(const Input& in, const HuntingOptions& o, const Linea
   if (const WheelsetDescription* d = resolved ? &*resolved : nullptr) {
     md += fmt::format("Vehicle: {} (a wheelset, docs/hunting.md): W = {:g} lb, m = W/g with g = {:g} in/s², "
                       "I = {:g} lb·in·s², r0 = {:g} in, l0 = {:g} in, {}, f11 = {:g} lb, f22 = {:g} lb, f23 = {:g} lb·in, "
-                      "f33 = {:g} lb·in², ky = {:g} lb/in, kψ = {:g} lb·in/rad, cy = {:g} lb·s/in, cψ = {:g} lb·in·s/rad, "
+                      "f33 = {:g} lb·in², {}, "
                       "gravitational stiffness {}, {}, {}.{}\n\n",
                       d->name.empty() ? "unnamed" : d->name, d->weight_lb, d->gravity_in_s2, d->yaw_inertia, d->r0_in,
                       d->l0_in,
                       d->contact_table.empty() ? fmt::format("equivalent conicity λ = {:g}", d->conicity)
                                                : "contact functions from " + d->contact_table,
-                      d->f11, d->f22, d->f23, d->f33, d->k_lateral, d->k_yaw, d->c_lateral, d->c_yaw,
+                      d->f11, d->f22, d->f23, d->f33, suspension_text(*d),
                       d->gravitational_stiffness ? "on" : "off",
                       d->mu > 0.0 ? fmt::format("{} saturation at μ = {:g}", d->polach ? "Polach" : "Johnson–Vermeulen", d->mu)
                                   : "linear creep",
