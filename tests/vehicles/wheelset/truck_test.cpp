@@ -133,12 +133,14 @@ double wickens_critical_mph(const WheelsetDescription& d, double ky, double kpsi
 TEST(WheelsetTruck, OnAStiffSecondaryEachWheelsetIsWickenssOnThePrimary) {
   // the frame held (ksy, ksψ very large, damped): each wheelset is the single wheelset of §1
   // on ky = kpy, kψ = kψp = 2·kpx·b², and Wickens's closed form gives its critical speed,
-  // which rises with kψ: 65.0, 109.8, 288.7 mph for kpx = 2.5e4, 5e4, 1e5 lb/in
+  // which rises with kψ: 95.38, 104.68 (the wheelset), 121.25, 149.91 mph for
+  // kψp = 1.5e6, 3e6, 6e6, 1.2e7 lb·in/rad on kpy = 6000 lb/in
   const Input base = read_input(truck_path);
   double prev = 0.0;
-  for (double kpx : {2.5e4, 5e4, 1e5}) {
+  for (double kpsi : {1.5e6, 3e6, 6e6, 1.2e7}) {
     const Input in = with(base, [&](WheelsetDescription& d) {
-      d.truck->k_px = kpx;
+      d.truck->k_py = 6000.0;
+      d.truck->k_px = kpsi / (2.0 * d.truck->half_spacing_in * d.truck->half_spacing_in);
       d.truck->k_sy = 1e12;
       d.truck->c_sy = 1e6;
       d.truck->k_spsi = 1e15;
@@ -147,11 +149,12 @@ TEST(WheelsetTruck, OnAStiffSecondaryEachWheelsetIsWickenssOnThePrimary) {
     const WheelsetDescription& d = *wheelset_description(in);
     const double wickens = wickens_critical_mph(d, d.truck->k_py, d.truck->k_ppsi());
     const LinearHunting h = linear_hunting(in, documented(), grid());
-    ASSERT_TRUE(h.critical.has_value()) << kpx;
-    EXPECT_NEAR(h.critical->speed_mph, wickens, 1e-3 * wickens) << kpx;
-    EXPECT_GT(wickens, 1.2 * prev);
+    ASSERT_TRUE(h.critical.has_value()) << kpsi;
+    EXPECT_NEAR(h.critical->speed_mph, wickens, 1e-3 * wickens) << kpsi;
+    EXPECT_GT(wickens, 1.04 * prev);
     prev = wickens;
   }
+  EXPECT_NEAR(prev, 149.91, 0.01);
 }
 
 TEST(WheelsetTruck, AStifferPrimaryYawRaisesTheCriticalSpeedOfTheSoftlyHeldTruck) {
