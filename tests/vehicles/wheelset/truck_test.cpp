@@ -97,8 +97,9 @@ TEST(WheelsetTruck, TheExampleIsReadWithItsValuesAndHunts) {
   EXPECT_EQ(m.force_names[19], "M_YAW_SEC");
   const LinearHunting h = linear_hunting(in, documented(), grid());
   ASSERT_TRUE(h.critical.has_value());
-  EXPECT_GT(h.critical->speed_mph, 10.0);
-  EXPECT_LT(h.critical->speed_mph, 600.0);
+  // 104.7487 mph from a NumPy eigenvalue script of §1.1's 12x12 state matrix written apart
+  // from this code while it was developed (docs/hunting.md §6)
+  EXPECT_NEAR(h.critical->speed_mph, 104.7487, 2e-4);
   EXPECT_GT(h.speeds.front().damping_ratio, 0.0);
   // the single-wheelset file keeps its meaning: no truck
   EXPECT_FALSE(wheelset_description(read_input(FRATE_SOURCE_DIR "/examples/vehicles/wickens-wheelset.toml"))
