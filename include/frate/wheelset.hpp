@@ -5,6 +5,7 @@
 // equivalent conicity or a tabulated contact-function file (src/contact/), Kalker's
 // linear creep with an optional Johnson–Vermeulen saturation, the flange as a stiff
 // contact beyond the flangeway clearance, the gravitational stiffness as a switch.
+// With a [truck] table: two such wheelsets in a two-axle truck (docs/hunting.md §1.1).
 //
 // It is described by a TOML file with a top-level [wheelset] table (docs/hunting.md),
 // read by the registry's WHEELSET kind (src/vehicles/wheelset/kind.cpp). The speed is
@@ -52,7 +53,7 @@ struct WheelsetDescription : VehicleDescription {
   /// A two-axle truck (docs/hunting.md §1.1): two such wheelsets at x = ±a under a truck
   /// frame with lateral y_f and yaw ψ_f, on primary springs to the frame, the frame on
   /// secondary springs to a carbody moving at V. Without it: one wheelset on the
-  /// [suspension] springs above (then k_lateral… are the wheelset's, else unused).
+  /// [suspension] springs above (k_lateral … c_yaw, unused with a truck).
   struct Truck {
     double frame_weight_lb = 0.0;       // W_f: the frame's mass is W_f/g
     double frame_yaw_inertia = 0.0;     // I_f, lb·in·s²
