@@ -1,5 +1,6 @@
 // The wheelset vehicle's cost (docs/hunting.md): one derivative evaluation, and one RK4 step,
-// of the Wickens wheelset linear, and with the flange and Johnson–Vermeulen saturation.
+// of the Wickens wheelset linear, and with the flange and Johnson–Vermeulen saturation, and
+// of the two-axle truck (two such wheelsets and a frame, docs/hunting.md §1.1).
 
 #include <memory>
 #include <vector>
@@ -16,10 +17,12 @@ namespace {
 
 using namespace frate;
 
-// 0: examples/vehicles/wickens-wheelset.toml; 1: its flange variant with μ = 0.3
+// 0: examples/vehicles/wickens-wheelset.toml; 1: its flange variant with μ = 0.3;
+// 2: examples/vehicles/two-axle-truck.toml
 Model wheelset(const benchmark::State& st) {
-  Input in = read_input(st.range(0) == 0 ? FRATE_SOURCE_DIR "/examples/vehicles/wickens-wheelset.toml"
-                                         : FRATE_SOURCE_DIR "/examples/vehicles/wickens-wheelset-flange.toml");
+  Input in = read_input(st.range(0) == 0   ? FRATE_SOURCE_DIR "/examples/vehicles/wickens-wheelset.toml"
+                        : st.range(0) == 1 ? FRATE_SOURCE_DIR "/examples/vehicles/wickens-wheelset-flange.toml"
+                                           : FRATE_SOURCE_DIR "/examples/vehicles/two-axle-truck.toml");
   if (st.range(0) == 1) {
     auto d = std::make_shared<WheelsetDescription>(*wheelset_description(in));
     d->mu = 0.3;
@@ -32,7 +35,8 @@ void BM_WheelsetDerivatives(benchmark::State& st) {
   const Model m = wheelset(st);
   Workspace ws(m);
   const Memory mem(m.vehicle->memory_layout());
-  std::vector<double> y = {1.0, 0.4, 0.01, 0.001}, dydt(4);
+  std::vector<double> y(static_cast<std::size_t>(m.n_state()), 0.0), dydt(y.size());
+  y[0] = 1.0, y[1] = 0.4, y[2] = 0.01, y[3] = 0.001;
   double t = 0.0;
   for (auto _ : st) {
     t += 1e-4;
@@ -40,7 +44,7 @@ void BM_WheelsetDerivatives(benchmark::State& st) {
     benchmark::DoNotOptimize(dydt.data());
   }
 }
-BENCHMARK(BM_WheelsetDerivatives)->Arg(0)->Arg(1)->ArgName("nonlinear");
+BENCHMARK(BM_WheelsetDerivatives)->Arg(0)->Arg(1)->Arg(2)->ArgName("case");
 
 void BM_WheelsetRk4Step(benchmark::State& st) {
   const Model m = wheelset(st);
@@ -48,7 +52,8 @@ void BM_WheelsetRk4Step(benchmark::State& st) {
   const Memory mem(m.vehicle->memory_layout());
   Rk4 rk(m.n_state());
   auto sys = [&](double t, const double* y, double* d) { derivatives(m, mem, t, y, d, ws); };
-  std::vector<double> y = {0.0, 0.05, 0.0, 0.0};
+  std::vector<double> y(static_cast<std::size_t>(m.n_state()), 0.0);
+  y[1] = 0.05;
   double t = 0.0;
   for (auto _ : st) {
     rk.step(sys, t, y.data(), m.deltat);
@@ -56,6 +61,6 @@ void BM_WheelsetRk4Step(benchmark::State& st) {
     benchmark::DoNotOptimize(y.data());
   }
 }
-BENCHMARK(BM_WheelsetRk4Step)->Arg(0)->Arg(1)->ArgName("nonlinear");
+BENCHMARK(BM_WheelsetRk4Step)->Arg(0)->Arg(1)->Arg(2)->ArgName("case");
 
 }  // namespace
