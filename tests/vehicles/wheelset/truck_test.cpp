@@ -1,8 +1,10 @@
 // The two-axle truck of the WHEELSET kind (issue 20, docs/hunting.md §1.1): with very stiff
 // primary springs its linear critical speed is the rigid truck's, computed here from the
-// 4-DOF rigid-truck equations independently of the model; a stiffer primary yaw raises the
-// critical speed towards it; without creep and dampers the energy is conserved; the example
-// file is read with its values and has a critical speed.
+// 4-DOF rigid-truck equations independently of the model; on a held frame each wheelset is
+// Wickens's (closed form), its critical speed rising with the primary yaw stiffness; on the
+// example's soft secondary the critical speed rises with it up to an optimum; without creep
+// and dampers the energy is conserved; the example is read with its values and hunts; the
+// [truck] table's errors.
 
 #include <gtest/gtest.h>
 
