@@ -14,7 +14,11 @@ option(FRATE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FRATE_WERROR "Treat warnings as errors" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# fmt: Debian's compiled library (libfmt.so), not header-only: its implementation is compiled
+# once, not in every unit that formats. Where there is no libfmt.a (Debian's libfmt-dev ships
+# none), the statically linked command compiles fmt's definitions into itself (see below).
 find_package(fmt REQUIRED)
+find_library(FRATE_FMT_ARCHIVE NAMES libfmt.a)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.65 REQUIRED)  # header-only: Boost.Odeint (src/linear, issue 14)
@@ -67,8 +71,9 @@ configure_file(include/frate/version.hpp.in ${CMAKE_BINARY_DIR}/include/frate/ve
 
 # the library: one folder per pipeline stage. Static, position-independent (so
 # that shared objects such as the Python module can link it), installed as
-# frate::frate. Public headers use nlohmann::json only; fmt, Eigen and toml++
-# are private and used header-only (nothing of theirs to link or load); MPI and
+# frate::frate. Public headers declare nlohmann::json (nlohmann/json_fwd.hpp: the units
+# that build or read JSON include nlohmann/json.hpp themselves) and hand out Eigen
+# matrices; fmt is linked (Debian's libfmt.so), toml++ private and header-only; MPI and
 # PLplot are not in the library (frate_mpi, frate_plplot.so).
 file(GLOB_RECURSE FRATE_LIB_SOURCES CONFIGURE_DEPENDS
   src/namelist/*.cpp src/input/*.cpp src/model/*.cpp src/vehicles/*.cpp src/rail/*.cpp src/track/*.cpp
@@ -91,7 +96,8 @@ function(frate_library_settings target)
     PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_link_libraries(${target}
     PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen  # frate/linear_model.hpp hands out Eigen matrices
-    PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> ${CMAKE_DL_LIBS}
+    # fmt::fmt except for a target that links fmt in itself (FRATE_OWN_FMT: the static command)
+    PRIVATE $<$<NOT:$<BOOL:$<TARGET_PROPERTY:FRATE_OWN_FMT>>>:fmt::fmt> ${CMAKE_DL_LIBS}
       ${FRATE_FFTW3} $<BUILD_INTERFACE:Boost::headers> ${LIQUID_LIBRARY} ${FRATE_HDF5} ${FRATE_NETTLE})
   target_include_directories(${target} SYSTEM PRIVATE ${FFTW3_INCLUDE_DIRS} ${LIQUID_INCLUDE_DIR} ${NETTLE_INCLUDE_DIRS})
   target_compile_definitions(${target} PRIVATE
@@ -120,17 +126,17 @@ if(PLPLOT_FOUND)
   set_target_properties(frate_plplot_objs PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
   target_include_directories(frate_plplot_objs PRIVATE include src)
   target_compile_options(frate_plplot_objs PRIVATE ${FRATE_WARNINGS})
-  target_link_libraries(frate_plplot_objs PRIVATE PkgConfig::PLPLOT fmt::fmt-header-only)
+  target_link_libraries(frate_plplot_objs PRIVATE PkgConfig::PLPLOT fmt::fmt)
   add_library(frate_plplot MODULE $<TARGET_OBJECTS:frate_plplot_objs>)
   set_target_properties(frate_plplot PROPERTIES PREFIX "" OUTPUT_NAME frate_plplot
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-  target_link_libraries(frate_plplot PRIVATE PkgConfig::PLPLOT)
+  target_link_libraries(frate_plplot PRIVATE PkgConfig::PLPLOT fmt::fmt)
   install(TARGETS frate_plplot LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/frate)
   add_executable(frate_pictures src/plugins/pictures_helper.cpp $<TARGET_OBJECTS:frate_plplot_objs>)
   set_target_properties(frate_pictures PROPERTIES OUTPUT_NAME frate-pictures RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_include_directories(frate_pictures PRIVATE include src)
   target_compile_options(frate_pictures PRIVATE ${FRATE_WARNINGS})
-  target_link_libraries(frate_pictures PRIVATE PkgConfig::PLPLOT)
+  target_link_libraries(frate_pictures PRIVATE PkgConfig::PLPLOT fmt::fmt)
   install(TARGETS frate_pictures RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/frate)
 endif()
 
@@ -138,9 +144,9 @@ endif()
 file(GLOB FRATE_APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_library(frate_app_objects OBJECT ${FRATE_APP_SOURCES})
 target_compile_options(frate_app_objects PRIVATE ${FRATE_WARNINGS})
-target_link_libraries(frate_app_objects PRIVATE frate_lib fmt::fmt-header-only CLI11::CLI11)
+target_link_libraries(frate_app_objects PRIVATE frate_lib fmt::fmt CLI11::CLI11)
 add_executable(frate $<TARGET_OBJECTS:frate_app_objects>)
-target_link_libraries(frate PRIVATE frate_lib fmt::fmt-header-only)
+target_link_libraries(frate PRIVATE frate_lib)
 # a fast start (README, "Start-up"): the command linked statically, so that a start maps
 # no shared library and the dynamic loader has nothing to do; it then draws its pictures
 # through the helper frate-pictures (src/plugins/picture_process.cpp), since a static
@@ -167,6 +173,15 @@ if(FRATE_FAST_START AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_include_directories(frate PRIVATE src)
     target_compile_options(frate PRIVATE ${FRATE_WARNINGS})
     target_link_options(frate PRIVATE -static -no-pie)
+    # fmt in the command: its archive, or, with none (Debian), its definitions compiled in
+    # src/plugins/fmt_static.cpp; not libfmt.so, which a static link cannot take
+    set_target_properties(frate PROPERTIES FRATE_OWN_FMT ON)
+    if(FRATE_FMT_ARCHIVE)
+      target_link_libraries(frate PRIVATE ${FRATE_FMT_ARCHIVE})
+    else()
+      target_sources(frate PRIVATE src/plugins/fmt_static.cpp)
+    endif()
+    target_include_directories(frate SYSTEM PRIVATE $<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>)
   else()
     target_link_options(frate PRIVATE -static-libstdc++ -static-libgcc -no-pie)
   endif()
@@ -207,7 +222,7 @@ if(FRATE_BUILD_TESTS)
   set_source_files_properties(tests/output/hdf5_test.cpp PROPERTIES INCLUDE_DIRECTORIES "${HDF5_INCLUDE_DIRS}")
   target_include_directories(frate_tests PRIVATE src tests)
   target_compile_options(frate_tests PRIVATE ${FRATE_WARNINGS})
-  target_link_libraries(frate_tests PRIVATE frate_lib fmt::fmt-header-only Eigen3::Eigen GTest::gtest GTest::gtest_main)
+  target_link_libraries(frate_tests PRIVATE frate_lib fmt::fmt Eigen3::Eigen GTest::gtest GTest::gtest_main)
   target_compile_definitions(frate_tests PRIVATE
     FRATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     FRATE_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
@@ -243,7 +258,7 @@ if(FRATE_BUILD_BENCH)
     add_executable(frate_bench ${FRATE_BENCH_SOURCES})
     target_compile_options(frate_bench PRIVATE ${FRATE_WARNINGS})
     target_include_directories(frate_bench PRIVATE src)
-    target_link_libraries(frate_bench PRIVATE frate_lib fmt::fmt-header-only Eigen3::Eigen benchmark::benchmark benchmark::benchmark_main)
+    target_link_libraries(frate_bench PRIVATE frate_lib fmt::fmt Eigen3::Eigen benchmark::benchmark benchmark::benchmark_main)
     target_compile_definitions(frate_bench PRIVATE FRATE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()
@@ -283,7 +298,7 @@ if(FRATE_WITH_MPI)
   add_executable(frate_mpi $<TARGET_OBJECTS:frate_app_objects> src/plugins/mpi_transport.cpp)
   target_include_directories(frate_mpi PRIVATE src)
   target_compile_options(frate_mpi PRIVATE ${FRATE_WARNINGS})
-  target_link_libraries(frate_mpi PRIVATE frate_lib fmt::fmt-header-only MPI::MPI_CXX)
+  target_link_libraries(frate_mpi PRIVATE frate_lib fmt::fmt MPI::MPI_CXX)
   set_target_properties(frate_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   install(TARGETS frate_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   add_dependencies(frate_commands frate_mpi)

@@ -12,12 +12,13 @@
 // exceptions in Python).
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "frate/compat.hpp"
 #include "frate/criteria.hpp"
@@ -61,7 +62,9 @@ struct RunCommandResult {
   std::optional<Model> model;
   Results results;                          // the stored frames (none with --stream)
   std::optional<SummaryStatistics> statistics;  // over every step (with --out)
-  nlohmann::json summary;                   // summary.json as written (with --out)
+  // summary.json as written (with --out; a null JSON value without): never a null pointer from
+  // run_command; a pointer so that this header needs only nlohmann/json_fwd.hpp
+  std::shared_ptr<nlohmann::json> summary;
   std::optional<criteria::CriteriaReport> verdicts;
   int criteria_failures = 0;
   std::vector<std::string> not_evaluated;   // "ID: why" of criteria that could not be judged

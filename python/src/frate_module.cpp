@@ -32,6 +32,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "frate/channels.hpp"
 #include "frate/compat.hpp"
 #include "frate/criteria.hpp"
@@ -432,9 +434,9 @@ Result run_to_folder(const Deck& deck, const py::object& compat, const py::objec
   r->model = std::move(*rc.model);
   r->profile = r->model.compat;
   r->results = std::move(rc.results);
-  r->every = rc.summary.at("run").at("stored_every_steps").get<long>();
+  r->every = rc.summary->at("run").at("stored_every_steps").get<long>();
   r->statistics = std::move(rc.statistics);
-  r->written_summary = std::move(rc.summary);
+  r->written_summary = std::move(*rc.summary);
   r->out = out;
   Result res{r};
   if (r->results.failure) {

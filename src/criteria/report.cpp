@@ -7,6 +7,7 @@
 #include <fstream>
 #include <random>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "frate/criteria.hpp"

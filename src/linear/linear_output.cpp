@@ -13,6 +13,7 @@
 #include <ostream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "frate/numbers.hpp"

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 #include <nettle/sha2.h>
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "frate/atomic_file.hpp"
@@ -93,6 +94,7 @@ std::string criteria_outputs(RunSession& session, const criteria::CriteriaReport
 
 RunCommandResult run_command(const Input& input, const RunCommandOptions& o, std::ostream& text) {
   RunCommandResult out_result;
+  out_result.summary = std::make_shared<nlohmann::json>();
   auto flush = [&] {
     if (o.flush_text) o.flush_text();
     else text.flush();
@@ -266,7 +268,7 @@ RunCommandResult run_command(const Input& input, const RunCommandOptions& o, std
       out_result.plots_missing = session.plots_missing_reason();
     }
     out_result.statistics = every_step->statistics();
-    nlohmann::json& summary = out_result.summary;
+    nlohmann::json& summary = *out_result.summary;
     summary = summary_json(input, profile, results, th, &*out_result.statistics, &stored);
     if (streamer) {
       summary["run"]["stored_frames"] = streamer->rows();

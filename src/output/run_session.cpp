@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "frate/atomic_file.hpp"

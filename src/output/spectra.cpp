@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "frate/dsp.hpp"

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <ostream>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "frate/numbers.hpp"

@@ -8,6 +8,7 @@
 #include <limits>
 #include <ostream>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "frate/errors.hpp"

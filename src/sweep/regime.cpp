@@ -9,6 +9,7 @@
 #include <limits>
 #include <mutex>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "frate/model.hpp"

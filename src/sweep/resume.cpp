@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include "frate/atomic_file.hpp"

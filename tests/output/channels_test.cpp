@@ -1,6 +1,7 @@
 // Output channels against independent computations from the stored state, and
 // the CSV / JSON files against the print schedule.
 
+#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
 #include "support/vehicles.hpp"

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
 #include "frate/atomic_file.hpp"
@@ -136,11 +137,11 @@ TEST(RunSession, TheRunCommandWritesTheRunsFilesAndRefusesAUsedFolder) {
   EXPECT_EQ(text.str(), "");  // quiet
   EXPECT_EQ(r.status, frate::RunStatus::complete);
   for (const char* f : {"listing.txt", "timehistory.csv", "summary.json"}) EXPECT_TRUE(fs::is_regular_file(d / "out" / f)) << f;
-  EXPECT_EQ(r.summary.at("status"), "complete");
+  EXPECT_EQ(r.summary->at("status"), "complete");
   // 201 steps from 9.5 to 10.5 s, 11 frames stored (every 20 steps)
   ASSERT_TRUE(r.statistics);
   EXPECT_EQ(r.statistics->steps, 201u);
-  EXPECT_EQ(r.summary.at("statistics").at("steps"), 201);
+  EXPECT_EQ(r.summary->at("statistics").at("steps"), 201);
   EXPECT_EQ(r.results.history.size(), 11u);
   EXPECT_NE(input_error_of([&] { (void)frate::run_command(input, o, text); }).find("holds another run's outputs"),
             std::string::npos);

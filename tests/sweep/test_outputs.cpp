@@ -1,5 +1,6 @@
 // study.csv, study.json, metrics from a digest, result serialisation, progress.
 
+#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
