@@ -68,12 +68,15 @@ def python_csv(result, head):
 
 class Decks(unittest.TestCase):
     def test_programs_are_the_registry_kinds(self):
-        self.assertEqual(frate.programs(), ["FRATX1", "FRATF1", "VEHICLE"])
+        self.assertEqual(frate.programs(), ["FRATX1", "FRATF1", "VEHICLE", "WHEELSET"])
         self.assertEqual(frate.read_deck(FRADX1, program="fratx1").program, "FRATX1")
         # a vehicle file is its own kind, by its name
         car = os.path.join(SOURCE, "examples", "vehicles", "boxcar-fratx1.toml")
         self.assertEqual(frate.read_deck(car).program, "VEHICLE")
-        with self.assertRaisesRegex(ValueError, "program must be 'FRATX1', 'FRATF1', 'VEHICLE' or None, not 'FRATZ9'"):
+        # a .toml with a top-level [wheelset] table is the WHEELSET kind's
+        rig = os.path.join(SOURCE, "examples", "vehicles", "wickens-wheelset.toml")
+        self.assertEqual(frate.read_deck(rig).program, "WHEELSET")
+        with self.assertRaisesRegex(ValueError, "program must be 'FRATX1', 'FRATF1', 'VEHICLE', 'WHEELSET' or None, not 'FRATZ9'"):
             frate.read_deck(FRADX1, program="FRATZ9")
 
     def test_read_and_get_by_fortran_name(self):

@@ -25,6 +25,7 @@
 #include "frate/vehicle_registry.hpp"
 #include "frate/wheelset.hpp"
 #include "support/errors.hpp"
+#include "support/wheelset.hpp"
 
 namespace frate {
 namespace {
@@ -33,13 +34,7 @@ const std::string truck_path = FRATE_SOURCE_DIR "/examples/vehicles/two-axle-tru
 
 CompatProfile documented() { return compat_profile(Fidelity::documented, vehicle_kind_id("WHEELSET")); }
 
-Input with(const Input& in, const std::function<void(WheelsetDescription&)>& change) {
-  auto d = std::make_shared<WheelsetDescription>(*wheelset_description(in));
-  change(*d);
-  Input out = in;
-  out.vehicle = std::move(d);
-  return out;
-}
+using frate::testing::with;
 
 HuntingOptions grid() {
   HuntingOptions o;

@@ -26,6 +26,7 @@
 #include "frate/wheelset.hpp"
 #include "support/command.hpp"
 #include "support/errors.hpp"
+#include "support/wheelset.hpp"
 #include "contact/hertz.hpp"
 #include "contact/kalker.hpp"
 #include "contact/creep.hpp"
@@ -62,13 +63,7 @@ ClosedForm wickens_closed_form(double lambda) {
   return {v / 17.6, f, v / f / 12.0};
 }
 
-Input with(const Input& in, const std::function<void(WheelsetDescription&)>& change) {
-  auto d = std::make_shared<WheelsetDescription>(*wheelset_description(in));
-  change(*d);
-  Input out = in;
-  out.vehicle = std::move(d);
-  return out;
-}
+using frate::testing::with;
 
 TEST(Wheelset, TheExampleIsReadAsAWheelsetWithTheIssuesValues) {
   const Input in = read_input(wickens_path);
