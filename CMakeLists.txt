@@ -173,18 +173,19 @@ if(FRATE_FAST_START AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_include_directories(frate PRIVATE src)
     target_compile_options(frate PRIVATE ${FRATE_WARNINGS})
     target_link_options(frate PRIVATE -static -no-pie)
-    # fmt in the command: its archive, or, with none (Debian), its definitions compiled in
-    # src/plugins/fmt_static.cpp; not libfmt.so, which a static link cannot take
-    set_target_properties(frate PROPERTIES FRATE_OWN_FMT ON)
-    if(FRATE_FMT_ARCHIVE)
-      target_link_libraries(frate PRIVATE ${FRATE_FMT_ARCHIVE})
-    else()
-      target_sources(frate PRIVATE src/plugins/fmt_static.cpp)
-    endif()
-    target_include_directories(frate SYSTEM PRIVATE $<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>)
   else()
     target_link_options(frate PRIVATE -static-libstdc++ -static-libgcc -no-pie)
   endif()
+  # fmt in the command: its archive, or, with none (Debian), its definitions compiled in
+  # src/plugins/fmt_static.cpp; not libfmt.so, which a static link cannot take and which
+  # would bring the shared C++ runtime back into the fallback
+  set_target_properties(frate PROPERTIES FRATE_OWN_FMT ON)
+  if(FRATE_FMT_ARCHIVE)
+    target_link_libraries(frate PRIVATE ${FRATE_FMT_ARCHIVE})
+  else()
+    target_sources(frate PRIVATE src/plugins/fmt_static.cpp)
+  endif()
+  target_include_directories(frate SYSTEM PRIVATE $<TARGET_PROPERTY:fmt::fmt,INTERFACE_INCLUDE_DIRECTORIES>)
 endif()
 if(FRATE_STATIC_COMMAND)
   message(STATUS "frate command: linked statically; pictures through frate-pictures")
